@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Application
+    sphDemFoam
+
+Group
+    grpSlurrySolvers
+
+Description
+    Particle solver of slurryFoam: the sets of constant/sphDemProperties
+    (SPH liquid, DEM solids, ...) each moved by its run-time selected model,
+    from the state in <startTime>/particles.h5 to endTime, with HDF5
+    checkpoints and VTK files (VTK/<set>.vtp.series) at every write time.
+
+Usage
+    \b sphDemFoam [OPTIONS]
+
+    Options:
+      - \par -case \<dir\>
+        Case directory (default: the current one)
+
+      - \par -checkInput
+        Read and check every input, load the start state, print the
+        set-up and stop before the first step.
+
+      - \par -endTime \<time\>
+        Stop at this time instead of the endTime of system/controlDict
+        (writing the state there), e.g. to run a case in stages.
+
+    Restart: set 'startFrom latestTime;' in system/controlDict and run
+    again; the run continues from the latest checkpoint bit for bit.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "sphDemSolver.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Coupled SPH-DEM particle solver for mineral slurries (slurryFoam)."
+        " Reads constant/sphDemProperties and the state in"
+        " <startTime>/particles.h5 (see fillParticles)."
+    );
+    argList::noParallel();
+    argList::addBoolOption
+    (
+        "checkInput",
+        "Read and check all input, print the set-up, stop before stepping"
+    );
+
+    argList::addOption
+    (
+        "endTime",
+        "time",
+        "Stop at this time (and write) instead of controlDict's endTime"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    scalar endTime = 0;
+    if (args.readIfPresent("endTime", endTime))
+    {
+        if (!(endTime > runTime.startTime().value()))
+        {
+            FatalErrorInFunction
+                << "Option -endTime " << endTime << " is not after the start"
+                << " time " << runTime.startTime().value() << nl
+                << exit(FatalError);
+        }
+        runTime.setEndTime(endTime);
+        Info<< "End time set to " << endTime << " by -endTime" << nl;
+    }
+
+    slurry::sphDemSolver solver(runTime);
+
+    if (args.found("checkInput"))
+    {
+        Info<< "Input checked: no errors" << nl << "End" << nl << endl;
+        return 0;
+    }
+
+    Info<< "Starting time loop" << nl << endl;
+
+    while (solver.run())
+    {
+        solver.evolve();
+    }
+
+    solver.writeSummary();
+
+    Info<< "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

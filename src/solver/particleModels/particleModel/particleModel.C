@@ -1,0 +1,43 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "particleModel.H"
+#include "inputChecks.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace slurry
+{
+    defineTypeNameAndDebug(particleModel, 0);
+    defineRunTimeSelectionTable(particleModel, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::slurry::particleModel::particleModel
+(
+    particleSet& set,
+    const dictionary& dict,
+    const solverContext& context
+)
+:
+    set_(set),
+    dict_(dict),
+    context_(context)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::dictionary& Foam::slurry::particleModel::coeffs() const
+{
+    return dict_.optionalSubDict(dict_.get<word>("model") + "Coeffs");
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,167 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::particleModel
+
+Description
+    Abstract base of the physics that moves one particle set (the SPH liquid,
+    the DEM solids, ...), selected at run time by the keyword 'model' of the
+    set's entry in constant/sphDemProperties:
+    \verbatim
+        particleSets
+        {
+            grains
+            {
+                model       ballistic;
+                ballisticCoeffs { ... }
+            }
+        }
+    \endverbatim
+
+    A model registers the fields it needs on its set when constructed, is
+    told when the initial state is loaded (start), advances the set by one
+    step (evolve), may limit the time step (maxDeltaT) and may report an
+    instability of its own (check; NaN and escapes are checked by the
+    solver for every set).  One virtual call per sweep: the per-particle
+    work stays in plain loops inside the model.
+
+SourceFiles
+    particleModel.C
+    particleModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_particleModel_H
+#define slurry_particleModel_H
+
+#include "particleSet.H"
+#include "domainBox.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+
+class Time;
+
+namespace slurry
+{
+
+//- What every model may see of the solver
+struct solverContext
+{
+    const Time& runTime;
+    const domainBox& domain;
+    vec3 gravity;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                        Class particleModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleModel
+{
+protected:
+
+    // Protected data
+
+        //- The set this model moves
+        particleSet& set_;
+
+        //- The set's entry in sphDemProperties
+        const dictionary& dict_;
+
+        const solverContext& context_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("particleModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            particleModel,
+            dictionary,
+            (
+                particleSet& set,
+                const dictionary& dict,
+                const solverContext& context
+            ),
+            (set, dict, context)
+        );
+
+
+    // Constructors
+
+        particleModel
+        (
+            particleSet& set,
+            const dictionary& dict,
+            const solverContext& context
+        );
+
+        particleModel(const particleModel&) = delete;
+        void operator=(const particleModel&) = delete;
+
+
+    //- Selector: reads 'model' from dict
+    static autoPtr<particleModel> New
+    (
+        particleSet& set,
+        const dictionary& dict,
+        const solverContext& context
+    );
+
+
+    //- Destructor
+    virtual ~particleModel() = default;
+
+
+    // Member functions
+
+        const particleSet& set() const { return set_; }
+
+        //- The model's coefficients: the '<model>Coeffs' sub-dictionary
+        const dictionary& coeffs() const;
+
+        //- Neighbour search radius used for sorting (0: no sorting)
+        virtual scalar cutoff() const { return 0; }
+
+        //- The state is loaded (fresh start or restart): check it and
+        //  prepare what is derived from it
+        virtual void start() {}
+
+        //- Largest stable time step for the current state
+        virtual scalar maxDeltaT() const { return VGREAT; }
+
+        //- Advance the set from t to t + dt
+        virtual void evolve(const scalar t, const scalar dt) = 0;
+
+        //- Describe a model-specific instability (empty: none)
+        virtual std::string check() const { return std::string(); }
+
+        //- Named scalars that a restart must restore (step counters ...)
+        virtual void saveState(std::map<std::string, double>&) const {}
+        virtual void restoreState(const std::map<std::string, double>&) {}
+
+        //- Print the effective set-up (every coefficient, defaults too)
+        virtual void writeInfo(Ostream& os) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

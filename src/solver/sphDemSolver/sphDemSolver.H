@@ -1,0 +1,200 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::sphDemSolver
+
+Description
+    The solver of sphDemFoam as a class, so that the application stays a
+    few lines and tests can drive single steps.
+
+    Reads constant/sphDemProperties (domain, gravity, the particle sets and
+    the model that moves each), loads the state of the start time from
+    <startTime>/particles.h5 (written by fillParticles or by a previous
+    run), and then, each step:
+      - keeps a copy of the state as the last good one,
+      - sets the time step (fixed, or adjustable from the models' limits),
+      - lets every model evolve its set,
+      - checks every set for NaN and particles beyond the bounded faces of
+        the domain (and asks the models for their own failure modes); on
+        failure writes the last good state and stops with the reason,
+      - sorts the particles by cell every sortInterval steps,
+      - at write times writes the HDF5 checkpoint and the VTK files.
+
+    A restart (startFrom latestTime) restores the exact time, step index,
+    time step and model state from the checkpoint, so it continues bit for
+    bit as if the run had never stopped.
+
+Usage
+    constant/sphDemProperties:
+    \verbatim
+        dimension       3;              // 2 or 3
+        domain
+        {
+            min         (0 0 0);        // [m]
+            max         (0.1 0.2 0.1);  // [m]
+            periodic    (x z);          // periodic axes, may be ()
+        }
+        gravity         (0 -9.81 0);    // [m/s^2]
+        sortInterval    50;             // optional, default 50 (0: never)
+        particleSets
+        {
+            grains
+            {
+                model   ballistic;
+                ballisticCoeffs { ... }
+            }
+        }
+    \endverbatim
+
+    system/controlDict: the usual entries; adjustTimeStep yes (with
+    maxDeltaT) lets the models' stability limits set the step.
+
+SourceFiles
+    sphDemSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_sphDemSolver_H
+#define slurry_sphDemSolver_H
+
+#include "particleModel.H"
+#include "vtkParticleWriter.H"
+#include "hdf5Checkpoint.H"
+#include "IOdictionary.H"
+#include "PtrList.H"
+#include "Time.H"
+
+#include <chrono>
+
+namespace Foam
+{
+namespace slurry
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class sphDemSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphDemSolver
+{
+    // Private data
+
+        Time& runTime_;
+
+        IOdictionary properties_;
+
+        domainBox domain_;
+
+        solverContext context_;
+
+        label sortInterval_;
+
+        bool adjustTimeStep_;
+        scalar maxDeltaT_;
+
+        std::vector<std::unique_ptr<particleSet>> sets_;
+
+        PtrList<particleModel> models_;
+
+        PtrList<vtkParticleWriter> writers_;
+
+        //- Checkpoint read at the start
+        fileName startFile_;
+
+
+        // Last good state
+
+            std::vector<particleSet> lastGood_;
+            hdf5Checkpoint::runState lastGoodState_;
+
+
+        // Accounting
+
+            using clock = std::chrono::steady_clock;
+            clock::time_point wallStart_;
+            label stepsTaken_;
+            std::vector<double> modelSeconds_;
+            double checkSeconds_;
+            double sortSeconds_;
+            double writeSeconds_;
+            double backupSeconds_;
+
+
+    // Private member functions
+
+        static domainBox readDomain(const dictionary& dict);
+
+        void readSets();
+
+        void loadState();
+
+        //- Stop with a message if the initial state is not valid
+        void checkInitialState() const;
+
+        //- Describe the first invalid particle (empty: all good)
+        std::string findInstability() const;
+
+        //- Write the last good state, then stop with the reason
+        [[noreturn]] void failUnstable(const std::string& why);
+
+        hdf5Checkpoint::runState currentState() const;
+
+        void writeCheckpoint
+        (
+            const fileName& file,
+            const std::vector<const particleSet*>& sets,
+            const hdf5Checkpoint::runState& state
+        ) const;
+
+        void writeWalls() const;
+
+        void sortParticles();
+
+        void checkTimeStep() const;
+
+        scalar stableDeltaT() const;
+
+
+public:
+
+    // Constructors
+
+        //- Read the case and load the state of the start time
+        explicit sphDemSolver(Time& runTime);
+
+        sphDemSolver(const sphDemSolver&) = delete;
+        void operator=(const sphDemSolver&) = delete;
+
+
+    // Access
+
+        const domainBox& domain() const { return domain_; }
+        label nSets() const { return label(sets_.size()); }
+        const particleSet& set(label i) const { return *sets_[i]; }
+
+
+    // Evolution
+
+        //- True while the end time is not reached
+        bool run() const { return runTime_.run(); }
+
+        //- Advance one step (and write if it is a write time)
+        void evolve();
+
+        //- Write checkpoint and VTK files of the current time
+        void write();
+
+        //- Print the cost split of the run
+        void writeSummary() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
