@@ -31,10 +31,15 @@ Usage
     Restart: set 'startFrom latestTime;' in system/controlDict and run
     again; the run continues from the latest checkpoint bit for bit.
 
+    Floating-point traps (FOAM_SIGFPE) are switched off: a NaN or an
+    escaped particle is caught by the stability check after each step,
+    which writes the last good state and reports where and why.
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
 #include "Time.H"
+#include "sigFpe.H"
 #include "sphDemSolver.H"
 
 using namespace Foam;
@@ -64,6 +69,11 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // A NaN must reach the stability check, which writes the last good
+    // state and says where the run failed, rather than trap mid-sweep
+    sigFpe::unset(false);
+
     #include "createTime.H"
 
     scalar endTime = 0;

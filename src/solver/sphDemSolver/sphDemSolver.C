@@ -209,6 +209,20 @@ void Foam::slurry::sphDemSolver::checkInitialState() const
                     << "Fill only inside the domain (system/fillDict) or"
                     << " enlarge the domain." << nl << exit(FatalError);
             }
+            if
+            (
+                domain_.dimension() == 2
+             && (x[i][2] != domain_.min()[2] || v[i][2] != 0)
+            )
+            {
+                FatalErrorInFunction
+                    << "Particle " << id[i] << " of set '"
+                    << set.name().c_str() << "' in " << startFile_
+                    << " has position " << str(x[i]).c_str()
+                    << " and velocity " << str(v[i]).c_str()
+                    << ": in a 2D case z must be " << domain_.min()[2]
+                    << " and the z velocity zero" << nl << exit(FatalError);
+            }
             if (!seen.insert(id[i]).second)
             {
                 FatalErrorInFunction
@@ -410,6 +424,26 @@ Foam::scalar Foam::slurry::sphDemSolver::stableDeltaT() const
 }
 
 
+Foam::scalar Foam::slurry::sphDemSolver::adjustedDeltaT() const
+{
+    scalar dt = min(stableDeltaT(), maxDeltaT_);
+    const scalar t = runTime_.value();
+    scalar next = runTime_.endTime().value();
+    if (adjustableWriteInterval_ > 0)
+    {
+        const scalar w = adjustableWriteInterval_;
+        next = min(next, (std::floor(t/w + 1e-6) + 1)*w);
+    }
+    const scalar remaining = next - t;
+    if (remaining > 0)
+    {
+        const scalar nSteps = std::ceil(remaining/dt - 1e-9);
+        dt = remaining/max(nSteps, scalar(1));
+    }
+    return dt;
+}
+
+
 void Foam::slurry::sphDemSolver::checkTimeStep() const
 {
     const scalar limit = stableDeltaT();
@@ -460,6 +494,7 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false)
     ),
     maxDeltaT_(GREAT),
+    adjustableWriteInterval_(0),
     stepsTaken_(0),
     checkSeconds_(0),
     sortSeconds_(0),
@@ -493,6 +528,17 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         (
             runTime.controlDict(), "maxDeltaT", "largest time step [s]"
         );
+        if
+        (
+            runTime.controlDict().getOrDefault<word>("writeControl", "")
+         == "adjustableRunTime"
+        )
+        {
+            adjustableWriteInterval_ = input::readPositive
+            (
+                runTime.controlDict(), "writeInterval", "write interval [s]"
+            );
+        }
     }
 
     readSets();
@@ -557,7 +603,7 @@ void Foam::slurry::sphDemSolver::evolve()
 
     if (adjustTimeStep_)
     {
-        runTime_.setDeltaT(min(stableDeltaT(), maxDeltaT_));
+        runTime_.setDeltaT(adjustedDeltaT(), false);
     }
 
     const scalar tOld = runTime_.value();

@@ -93,6 +93,9 @@ class sphDemSolver
         bool adjustTimeStep_;
         scalar maxDeltaT_;
 
+        //- Write interval when writeControl is adjustableRunTime (else 0)
+        scalar adjustableWriteInterval_;
+
         std::vector<std::unique_ptr<particleSet>> sets_;
 
         PtrList<particleModel> models_;
@@ -154,6 +157,11 @@ class sphDemSolver
         void checkTimeStep() const;
 
         scalar stableDeltaT() const;
+
+        //- The adjustable time step: the models' limit, shortened so that
+        //  the steps land on the next write time (a function of the time
+        //  alone, so restarts take the same steps)
+        scalar adjustedDeltaT() const;
 
 
 public:

@@ -16,6 +16,8 @@ Description
     inside the region; an axis of zero extent, as z in 2D, gets one layer).
     Velocities are uniform, optionally with a uniform random perturbation
     of amplitude velocityJitter per component (reproducible by seed).
+    In a 2D case (dimension 2 in constant/sphDemProperties) the z
+    components of positions and velocities are zero.
     Further uniform initial fields can be given by name.
 
 Usage
@@ -110,7 +112,12 @@ void fillBox(const dictionary& region, std::vector<slurry::vec3>& points)
 }
 
 
-slurry::particleSet fillSet(const word& name, const dictionary& dict)
+slurry::particleSet fillSet
+(
+    const word& name,
+    const dictionary& dict,
+    const label dimension
+)
 {
     slurry::input::checkEntries
     (
@@ -161,15 +168,29 @@ slurry::particleSet fillSet(const word& name, const dictionary& dict)
                 v[i][a] += jitter*(2*rng.sample01<scalar>() - 1);
             }
         }
+        if (dimension == 2)
+        {
+            x[i][2] = 0;
+            v[i][2] = 0;
+        }
         id[i] = std::int64_t(i);
     }
 
     if (const dictionary* fields = dict.findDict("scalarFields"))
     {
+        // Fields with these names are physical magnitudes: must be > 0
+        const wordList positive
+        ({
+            "density", "mass", "radius", "diameter", "volume", "viscosity"
+        });
         for (const entry& e : *fields)
         {
-            const scalar value = fields->get<scalar>(e.keyword());
-            set.add<double>(e.keyword(), slurry::outputAndRestart, value);
+            const word& field = e.keyword();
+            const scalar value =
+                positive.found(field)
+              ? slurry::input::readPositive(*fields, field, field.c_str())
+              : fields->get<scalar>(field);
+            set.add<double>(field, slurry::outputAndRestart, value);
         }
     }
 
@@ -204,6 +225,23 @@ int main(int argc, char *argv[])
         )
     );
     slurry::input::checkEntries(fillDict, {"particleSets"});
+
+    // The case's dimension (2D: z of positions and velocities is zero)
+    label dimension = 3;
+    {
+        IOdictionary props
+        (
+            IOobject
+            (
+                "sphDemProperties",
+                runTime.constant(),
+                runTime,
+                IOobject::READ_IF_PRESENT,
+                IOobject::NO_WRITE
+            )
+        );
+        dimension = props.getOrDefault<label>("dimension", 3);
+    }
     const dictionary& setsDict =
         slurry::input::subDict(fillDict, "particleSets");
 
@@ -218,7 +256,7 @@ int main(int argc, char *argv[])
                 << " must be a particle set sub-dictionary" << nl
                 << exit(FatalIOError);
         }
-        sets.push_back(fillSet(e.keyword(), e.dict()));
+        sets.push_back(fillSet(e.keyword(), e.dict(), dimension));
     }
 
     std::vector<const slurry::particleSet*> ptrs;
