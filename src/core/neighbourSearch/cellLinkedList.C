@@ -172,7 +172,7 @@ void Foam::slurry::cellLinkedList::build(const vec3* x, std::size_t n)
     const std::int64_t nTotal = nCells();
     cellOf_.resize(n);
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         cellOf_[i] = cellIndex(x[i]);

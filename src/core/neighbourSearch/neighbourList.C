@@ -28,6 +28,10 @@ void Foam::slurry::neighbourList::build
     #ifdef _OPENMP
     nThreads = omp_get_max_threads();
     #endif
+    if (n < parallelThreshold)
+    {
+        nThreads = 1;
+    }
 
     std::vector<std::vector<std::uint32_t>> buffers(nThreads);
     std::vector<std::size_t> counts(n);

@@ -50,6 +50,11 @@ static_assert
     "vec3 must be three contiguous doubles"
 );
 
+//- Loops over fewer particles than this run on one thread: below it the
+//  cost of waking the OpenMP team exceeds the work (and on a loaded
+//  machine spinning threads slow everything down)
+constexpr std::size_t parallelThreshold = 4096;
+
 //- Kind of storage of a field
 enum class fieldKind { real, integer };
 

@@ -245,7 +245,7 @@ std::string Foam::slurry::sphDemSolver::findInstability() const
         const std::size_t n = set.size();
 
         std::size_t bad = n;
-        #pragma omp parallel for reduction(min:bad) schedule(static)
+        #pragma omp parallel for reduction(min:bad) schedule(static) if(n >= parallelThreshold)
         for (std::size_t i = 0; i < n; ++i)
         {
             if
@@ -380,6 +380,34 @@ void Foam::slurry::sphDemSolver::writeWalls() const
             faces.append(face(labelList({start, start+1, start+2, start+3})));
             index.append(2*a + side);
         }
+    }
+
+    // Walls of the models
+    label nextIndex = 6;
+    for (const particleModel& m : models_)
+    {
+        std::vector<vec3> pts;
+        std::vector<std::vector<label>> polys;
+        std::vector<label> idx;
+        m.wallSurfaces(pts, polys, idx);
+        const label offset = points.size();
+        for (const vec3& p : pts)
+        {
+            points.append(point(p[0], p[1], p[2]));
+        }
+        label maxIdx = -1;
+        for (std::size_t f = 0; f < polys.size(); ++f)
+        {
+            labelList verts(polys[f].size());
+            forAll(verts, k)
+            {
+                verts[k] = polys[f][k] + offset;
+            }
+            faces.append(face(verts));
+            index.append(nextIndex + idx[f]);
+            maxIdx = max(maxIdx, idx[f]);
+        }
+        nextIndex += maxIdx + 1;
     }
 
     if (faces.size())

@@ -34,7 +34,7 @@ void Foam::slurry::particleModels::ballistic::reflect()
     const std::size_t n = set_.size();
     const double e = wallRestitution_;
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         for (int a = 0; a < box.dimension(); ++a)
@@ -67,7 +67,7 @@ void Foam::slurry::particleModels::ballistic::countNeighbours()
 
     cells_->build(x, n);
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         std::int64_t c = 0;
@@ -136,7 +136,7 @@ Foam::scalar Foam::slurry::particleModels::ballistic::maxDeltaT() const
     const std::size_t n = set_.size();
     double vmax2 = 0;
 
-    #pragma omp parallel for reduction(max:vmax2) schedule(static)
+    #pragma omp parallel for reduction(max:vmax2) schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         vmax2 = std::max(vmax2, v[i].squaredNorm());
@@ -171,7 +171,7 @@ void Foam::slurry::particleModels::ballistic::evolve
     const vec3 halfGdt2 = 0.5*g*dt*dt;
     const vec3 gdt = g*dt;
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         x[i] += v[i]*dt + halfGdt2;

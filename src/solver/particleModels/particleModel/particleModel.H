@@ -40,6 +40,9 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "label.H"
+
+#include <map>
 
 namespace Foam
 {
@@ -151,6 +154,16 @@ public:
         //- Named scalars that a restart must restore (step counters ...)
         virtual void saveState(std::map<std::string, double>&) const {}
         virtual void restoreState(const std::map<std::string, double>&) {}
+
+        //- Surfaces of the model's walls (reference frame) for VTK output;
+        //  index labels the wall of each face
+        virtual void wallSurfaces
+        (
+            std::vector<vec3>& points,
+            std::vector<std::vector<label>>& faces,
+            std::vector<label>& index
+        ) const
+        {}
 
         //- Print the effective set-up (every coefficient, defaults too)
         virtual void writeInfo(Ostream& os) const = 0;

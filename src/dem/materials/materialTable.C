@@ -1,0 +1,605 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "materialTable.H"
+#include "inputChecks.H"
+#include "error.H"
+#include "IOstreams.H"
+#include "ITstream.H"
+#include "token.H"
+#include "FlatOutput.H"
+#include "Switch.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
+
+const Foam::wordList Foam::slurry::dem::materialTable::normalModelNames
+{
+    "hertz"
+};
+
+const Foam::wordList Foam::slurry::dem::materialTable::tangentialModelNames
+{
+    "mindlin", "none"
+};
+
+const Foam::wordList Foam::slurry::dem::materialTable::dampingModelNames
+{
+    "viscoelastic", "none"
+};
+
+const Foam::wordList Foam::slurry::dem::materialTable::rollingModelNames
+{
+    "epsd", "constantTorque", "none"
+};
+
+const Foam::wordList Foam::slurry::dem::materialTable::entryNames
+{
+    "normalModel", "tangentialModel", "dampingModel", "rollingModel",
+    "allowAttraction", "materials", "interactions"
+};
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+bool isPunct(const Foam::token& t, const Foam::token::punctuationToken p)
+{
+    return t.isPunctuation() && t.pToken() == p;
+}
+
+
+//- Text of the pair as it is written in the interactions list (streamed
+//  as const char*, so without quotes)
+std::string pairText(const Foam::word& a, const Foam::word& b)
+{
+    return "(" + a + " " + b + ")";
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+const Foam::word& Foam::slurry::dem::modelName(normalModel)
+{
+    return materialTable::normalModelNames[0];
+}
+
+
+const Foam::word& Foam::slurry::dem::modelName(tangentialModel m)
+{
+    return materialTable::tangentialModelNames
+    [
+        m == tangentialModel::mindlin ? 0 : 1
+    ];
+}
+
+
+const Foam::word& Foam::slurry::dem::modelName(dampingModel m)
+{
+    return materialTable::dampingModelNames
+    [
+        m == dampingModel::viscoelastic ? 0 : 1
+    ];
+}
+
+
+const Foam::word& Foam::slurry::dem::modelName(rollingModel m)
+{
+    const label i =
+        m == rollingModel::epsd ? 0
+      : m == rollingModel::constantTorque ? 1
+      : 2;
+    return materialTable::rollingModelNames[i];
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::slurry::dem::materialTable::readModels(const dictionary& dict)
+{
+    input::readChoice(dict, "normalModel", normalModelNames);
+    law_.normal = normalModel::hertz;
+
+    const word t = input::readChoice
+    (
+        dict, "tangentialModel", tangentialModelNames
+    );
+    law_.tangential =
+        t == "mindlin" ? tangentialModel::mindlin : tangentialModel::none;
+
+    const word d = input::readChoice(dict, "dampingModel", dampingModelNames);
+    law_.damping =
+        d == "viscoelastic" ? dampingModel::viscoelastic : dampingModel::none;
+
+    const word r = input::readChoice(dict, "rollingModel", rollingModelNames);
+    law_.rolling =
+        r == "epsd" ? rollingModel::epsd
+      : r == "constantTorque" ? rollingModel::constantTorque
+      : rollingModel::none;
+
+    law_.allowAttraction = dict.getOrDefault<Switch>
+    (
+        "allowAttraction", Switch(false), keyType::LITERAL
+    );
+}
+
+
+void Foam::slurry::dem::materialTable::readMaterials(const dictionary& dict)
+{
+    const dictionary& mats = input::subDict(dict, "materials");
+
+    for (const entry& e : mats)
+    {
+        const word& name = e.keyword();
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(mats)
+                << "Entry '" << name << "' in dictionary " << mats.name()
+                << " is not a dictionary: each material is" << nl
+                << "    name { density ...; youngsModulus ...;"
+                << " poissonsRatio ...; }" << nl
+                << exit(FatalIOError);
+        }
+        if (name == "default")
+        {
+            FatalIOErrorInFunction(mats)
+                << "Material name 'default' in dictionary " << mats.name()
+                << " is reserved for the default interaction" << nl
+                << exit(FatalIOError);
+        }
+
+        const dictionary& m = e.dict();
+        input::checkEntries
+        (
+            m, {"density", "youngsModulus", "poissonsRatio", "rigid"}
+        );
+
+        materialProperties p;
+        if (m.found("density", keyType::LITERAL))
+        {
+            p.density = input::readPositive(m, "density", "density [kg/m^3]");
+        }
+
+        const bool isRigid =
+            m.getOrDefault<Switch>("rigid", Switch(false), keyType::LITERAL);
+        if (isRigid)
+        {
+            for (const word key : {"youngsModulus", "poissonsRatio"})
+            {
+                if (m.found(key, keyType::LITERAL))
+                {
+                    FatalIOErrorInFunction(m)
+                        << "Entry '" << key << "' in dictionary " << m.name()
+                        << ": a rigid material has no elastic moduli"
+                        << " (remove it or set rigid false)" << nl
+                        << exit(FatalIOError);
+                }
+            }
+            p.youngsModulus = dem::rigid;
+            p.poissonsRatio = 0;
+        }
+        else
+        {
+            p.youngsModulus = input::readPositive
+            (
+                m, "youngsModulus", "Young's modulus [Pa]"
+            );
+            p.poissonsRatio = input::readInRange
+            (
+                m, "poissonsRatio", 0, 0.5, "Poisson's ratio [-]"
+            );
+        }
+
+        names_.append(name);
+        materials_.push_back(p);
+    }
+
+    if (names_.empty())
+    {
+        FatalIOErrorInFunction(mats)
+            << "No materials in dictionary " << mats.name() << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::slurry::dem::pairCoeffs
+Foam::slurry::dem::materialTable::readInteraction(const dictionary& d) const
+{
+    input::checkEntries(d, {"restitution", "friction", "rollingFriction"});
+
+    pairCoeffs c;
+
+    const bool damped = law_.damping == dampingModel::viscoelastic;
+    if (damped || d.found("restitution", keyType::LITERAL))
+    {
+        c.restitution =
+            input::readPositive(d, "restitution", "restitution [-]");
+        if (c.restitution > 1)
+        {
+            FatalIOErrorInFunction(d)
+                << "Entry 'restitution' in dictionary " << d.name()
+                << " is " << c.restitution
+                << ": the restitution [-] must be in (0, 1]" << nl
+                << exit(FatalIOError);
+        }
+    }
+    if (!damped)
+    {
+        // Without damping every contact is elastic
+        c.restitution = 1;
+    }
+    c.beta = dampingBeta(c.restitution);
+
+    const bool frictional = law_.tangential == tangentialModel::mindlin;
+    if (frictional || d.found("friction", keyType::LITERAL))
+    {
+        c.friction =
+            input::readNonNegative(d, "friction", "sliding friction [-]");
+    }
+    if (!frictional)
+    {
+        c.friction = 0;
+    }
+
+    const bool rolling = law_.rolling != rollingModel::none;
+    if (rolling || d.found("rollingFriction", keyType::LITERAL))
+    {
+        c.rollingFriction = input::readNonNegative
+        (
+            d, "rollingFriction", "rolling friction [-]"
+        );
+    }
+    if (!rolling)
+    {
+        c.rollingFriction = 0;
+    }
+
+    return c;
+}
+
+
+Foam::label Foam::slurry::dem::materialTable::findMaterial
+(
+    const word& name
+) const
+{
+    forAll(names_, i)
+    {
+        if (names_[i] == name)
+        {
+            return i;
+        }
+    }
+    return -1;
+}
+
+
+void Foam::slurry::dem::materialTable::readInteractions
+(
+    const dictionary& dict
+)
+{
+    const label n = names_.size();
+
+    const entry* ePtr = dict.findEntry("interactions", keyType::LITERAL);
+    if (!ePtr)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing entry 'interactions' in dictionary " << dict.name()
+            << nl << exit(FatalIOError);
+    }
+    if (ePtr->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'interactions' in dictionary " << dict.name()
+            << " must be a list, e.g." << nl
+            << "    interactions" << nl
+            << "    (" << nl
+            << "        default        { restitution 0.3; friction 0.5; }"
+            << nl
+            << "        (quartz steel) { restitution 0.3; friction 0.3; }"
+            << nl << "    );" << nl << exit(FatalIOError);
+    }
+
+    ITstream& is = ePtr->stream();
+    const std::string whereText =
+        "the list 'interactions' in dictionary " + dict.name();
+    const char* where = whereText.c_str();
+
+    token t(is);
+    if (!isPunct(t, token::BEGIN_LIST))
+    {
+        FatalIOErrorInFunction(is)
+            << "Expected '(' to start " << where
+            << ", found " << t.info() << nl << exit(FatalIOError);
+    }
+
+    bool haveDefault = false;
+    pairCoeffs deflt;
+    std::vector<pairCoeffs> own(n*n);
+    std::vector<char> given(n*n, 0);
+    std::vector<std::string> givenAs(n*n);
+
+    while (true)
+    {
+        token key(is);
+        if (isPunct(key, token::END_LIST))
+        {
+            break;
+        }
+        if (!key.good() || is.eof())
+        {
+            FatalIOErrorInFunction(is)
+                << "Unexpected end of " << where
+                << " (missing ')'?)" << nl << exit(FatalIOError);
+        }
+
+        label ia = -1, ib = -1;
+        std::string pairName;
+
+        if (key.isWord() && key.wordToken() == "default")
+        {
+            pairName = "default";
+        }
+        else if (isPunct(key, token::BEGIN_LIST))
+        {
+            token ta(is), tb(is), tc(is);
+            if (!ta.isWord() || !tb.isWord() || !isPunct(tc, token::END_LIST))
+            {
+                FatalIOErrorInFunction(is)
+                    << "Expected '(materialA materialB)' in " << where
+                    << nl << exit(FatalIOError);
+            }
+            const word& a = ta.wordToken();
+            const word& b = tb.wordToken();
+            pairName = pairText(a, b);
+            ia = findMaterial(a);
+            ib = findMaterial(b);
+            for (const word& m : {a, b})
+            {
+                if (findMaterial(m) < 0)
+                {
+                    FatalIOErrorInFunction(is)
+                        << "Unknown material '" << m << "' in the pair "
+                        << pairName.c_str() << " of " << where << nl
+                        << "Valid materials are: " << flatOutput(names_)
+                        << nl << exit(FatalIOError);
+                }
+            }
+        }
+        else
+        {
+            FatalIOErrorInFunction(is)
+                << "Expected 'default' or '(materialA materialB)' in "
+                << where << ", found " << key.info() << nl
+                << exit(FatalIOError);
+        }
+
+        token open(is);
+        if (!isPunct(open, token::BEGIN_BLOCK))
+        {
+            FatalIOErrorInFunction(is)
+                << "Expected '{' after " << pairName.c_str() << " in "
+                << where << ", found " << open.info() << nl
+                << exit(FatalIOError);
+        }
+        is.putBack(open);
+
+        // Scoped name for messages (a fileName keeps the parentheses)
+        const fileName scope
+        (
+            ia < 0
+          ? string("interactions.default")
+          : string("interactions.(" + names_[ia] + "," + names_[ib] + ")")
+        );
+        const dictionary d(scope, dict, is);
+        const pairCoeffs c = readInteraction(d);
+
+        if (ia < 0)
+        {
+            if (haveDefault)
+            {
+                FatalIOErrorInFunction(is)
+                    << "The default interaction is given twice in "
+                    << where << nl << exit(FatalIOError);
+            }
+            haveDefault = true;
+            deflt = c;
+        }
+        else
+        {
+            if (given[ia*n + ib])
+            {
+                FatalIOErrorInFunction(is)
+                    << "The interaction of " << pairName.c_str() << " in "
+                    << where << " is given twice (also as "
+                    << givenAs[ia*n + ib].c_str() << ")" << nl
+                    << exit(FatalIOError);
+            }
+            for (const label k : {ia*n + ib, ib*n + ia})
+            {
+                own[k] = c;
+                given[k] = 1;
+                givenAs[k] = pairName;
+            }
+        }
+    }
+
+    // Fill the table
+    pairs_.assign(n*n, pairCoeffs());
+    defined_.assign(n*n, 0);
+
+    for (label i = 0; i < n; ++i)
+    {
+        for (label j = 0; j < n; ++j)
+        {
+            const label k = i*n + j;
+            pairCoeffs c;
+            if (given[k])
+            {
+                c = own[k];
+                defined_[k] = 1;
+            }
+            else if (haveDefault)
+            {
+                c = deflt;
+                defined_[k] = 1;
+            }
+            else if (hasDensity(i) || hasDensity(j))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "No interaction for the material pair "
+                    << pairText(names_[i], names_[j]).c_str() << " in "
+                    << where << " and no default" << nl
+                    << "Add an entry "
+                    << pairText(names_[i], names_[j]).c_str()
+                    << " { ... } or default { ... } to the list" << nl
+                    << exit(FatalIOError);
+            }
+
+            const materialProperties& a = materials_[i];
+            const materialProperties& b = materials_[j];
+            c.Ystar = effectiveYoungsModulus
+            (
+                a.youngsModulus, a.poissonsRatio,
+                b.youngsModulus, b.poissonsRatio
+            );
+            c.Gstar = effectiveShearModulus
+            (
+                a.youngsModulus, a.poissonsRatio,
+                b.youngsModulus, b.poissonsRatio
+            );
+            pairs_[k] = c;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::slurry::dem::materialTable::materialTable(const dictionary& dict)
+{
+    readModels(dict);
+    readMaterials(dict);
+    readInteractions(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::slurry::dem::materialTable::index(const word& name) const
+{
+    const label i = findMaterial(name);
+    if (i < 0)
+    {
+        FatalErrorInFunction
+            << "Unknown DEM material '" << name << "'" << nl
+            << "Valid materials are: " << flatOutput(names_) << nl
+            << exit(FatalError);
+    }
+    return i;
+}
+
+
+Foam::scalar Foam::slurry::dem::materialTable::rayleighTimeStep
+(
+    const label i,
+    const scalar R
+) const
+{
+    const materialProperties& m = materials_[i];
+    if (!(m.density > 0) || !std::isfinite(m.youngsModulus))
+    {
+        FatalErrorInFunction
+            << "Material '" << names_[i] << "' has no Rayleigh time step:"
+            << " it needs a density and finite elastic moduli" << nl
+            << exit(FatalError);
+    }
+    return dem::rayleighTimeStep
+    (
+        R,
+        m.density,
+        shearModulus(m.youngsModulus, m.poissonsRatio),
+        m.poissonsRatio
+    );
+}
+
+
+Foam::scalar Foam::slurry::dem::materialTable::contactTime
+(
+    const label i, const scalar Ri, const scalar mi,
+    const label j, const scalar Rj, const scalar mj,
+    const scalar v
+) const
+{
+    return hertzContactTime
+    (
+        effectiveMass(mi, mj),
+        effectiveRadius(Ri, Rj),
+        pair(i, j).Ystar,
+        v
+    );
+}
+
+
+void Foam::slurry::dem::materialTable::writeInfo(Ostream& os) const
+{
+    os  << "    normalModel     " << modelName(law_.normal) << nl
+        << "    tangentialModel " << modelName(law_.tangential) << nl
+        << "    dampingModel    " << modelName(law_.damping) << nl
+        << "    rollingModel    " << modelName(law_.rolling) << nl
+        << "    allowAttraction " << Switch(law_.allowAttraction) << nl
+        << "    materials" << nl;
+
+    forAll(names_, i)
+    {
+        const materialProperties& m = materials_[i];
+        os  << "        " << names_[i] << ": density ";
+        if (m.density > 0)
+        {
+            os  << m.density;
+        }
+        else
+        {
+            os  << "- (wall only)";
+        }
+        if (std::isfinite(m.youngsModulus))
+        {
+            os  << ", youngsModulus " << m.youngsModulus
+                << ", poissonsRatio " << m.poissonsRatio << nl;
+        }
+        else
+        {
+            os  << ", rigid" << nl;
+        }
+    }
+
+    os  << "    interactions (Y* [Pa], G* [Pa], e, beta, mu_s, mu_r)" << nl;
+    const label n = names_.size();
+    for (label i = 0; i < n; ++i)
+    {
+        for (label j = i; j < n; ++j)
+        {
+            if (!hasInteraction(i, j))
+            {
+                continue;
+            }
+            const pairCoeffs& c = pair(i, j);
+            os  << "        " << pairText(names_[i], names_[j]).c_str()
+                << ": "
+                << c.Ystar << ", " << c.Gstar << ", " << c.restitution
+                << ", " << c.beta << ", " << c.friction << ", "
+                << c.rollingFriction << nl;
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::wallMotion
+
+Description
+    Prescribed rigid motion of a wall: rotation about an axis through
+    'origin' at angular velocity omega(t) and translation at velocity
+    U(t), both OpenFOAM Function1 entries, so ramps and speed schedules
+    are tables:
+    \verbatim
+        motion
+        {
+            origin      (0 0 0);
+            axis        (0 0 1);
+            omega       table ((0 0) (0.1 10) (1 10));   // [rad/s]
+            velocity    constant (0 0 0);                // [m/s], optional
+        }
+    \endverbatim
+    The rotation angle and the displacement are the exact integrals of the
+    Function1s (Function1::integrate), so positions do not drift with the
+    time step.  A wall without a motion entry is fixed.
+
+SourceFiles
+    wallMotion.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_wallMotion_H
+#define slurry_wallMotion_H
+
+#include "particleField.H"
+#include "Function1.H"
+#include "dictionary.H"
+
+#include <Eigen/Geometry>
+
+namespace Foam
+{
+namespace slurry
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class wallMotion Declaration
+\*---------------------------------------------------------------------------*/
+
+class wallMotion
+{
+    // Private data
+
+        bool moving_;
+        vec3 origin_;
+        vec3 axis_;
+        autoPtr<Function1<scalar>> omega_;
+        autoPtr<Function1<vector>> velocity_;
+
+
+public:
+
+    //- Rigid transformation at one time: x = R (x0 - origin) + origin + s
+    struct pose
+    {
+        Eigen::Matrix3d rotation;
+        vec3 shift;
+        vec3 origin;       //- moved origin (origin + s)
+        vec3 omega;        //- angular velocity vector [rad/s]
+        vec3 alpha;        //- angular acceleration vector [rad/s^2]
+        vec3 velocity;     //- translation velocity [m/s]
+        vec3 acceleration; //- translation acceleration [m/s^2]
+
+        vec3 position(const vec3& x0, const vec3& origin0) const
+        {
+            return rotation*(x0 - origin0) + origin;
+        }
+        vec3 velocityAt(const vec3& x) const
+        {
+            return omega.cross(x - origin) + velocity;
+        }
+        vec3 accelerationAt(const vec3& x) const
+        {
+            const vec3 d = x - origin;
+            return alpha.cross(d) + omega.cross(omega.cross(d)) + acceleration;
+        }
+    };
+
+
+    // Constructors
+
+        //- Fixed wall
+        wallMotion();
+
+        //- From the wall's dictionary (reads the optional 'motion')
+        explicit wallMotion(const dictionary& wallDict);
+
+
+    // Member functions
+
+        bool moving() const { return moving_; }
+        const vec3& origin() const { return origin_; }
+        const vec3& axis() const { return axis_; }
+
+        //- Angular speed about the axis at time t [rad/s]
+        scalar omega(const scalar t) const;
+
+        //- Pose at time t
+        pose at(const scalar t) const;
+
+        void writeInfo(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

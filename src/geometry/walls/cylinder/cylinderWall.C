@@ -1,0 +1,170 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "cylinderWall.H"
+#include "inputChecks.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+namespace slurry
+{
+namespace walls
+{
+    defineTypeNameAndDebug(cylinder, 0);
+    addToRunTimeSelectionTable(wall, cylinder, dictionary);
+}
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::slurry::walls::cylinder::cylinder
+(
+    const word& name,
+    const dictionary& dict,
+    const domainBox& domain
+)
+:
+    wall(name, dict, domain)
+{
+    input::checkEntries
+    (
+        dict, {"type", "centre", "axis", "radius", "fluidSide", "motion"}
+    );
+    const vector c = input::readVector(dict, "centre", "point on the axis [m]");
+    const vector a = input::readVector(dict, "axis", "cylinder axis");
+    centre_ = vec3(c.x(), c.y(), c.z());
+    axis_ = vec3(a.x(), a.y(), a.z());
+    if (axis_.norm() < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'axis' in dictionary " << dict.name()
+            << " is a zero vector" << nl << exit(FatalIOError);
+    }
+    axis_.normalize();
+    radius_ = input::readPositive(dict, "radius", "cylinder radius [m]");
+    fluidInside_ =
+        input::readChoice(dict, "fluidSide", {"inside", "outside"})
+     == "inside";
+
+    const int ax = coordinateAxis(axis_);
+    if ((domain.dimension() == 2 && ax != 2) || ax < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'axis' in dictionary " << dict.name() << ": the axis"
+            << " must be z in 2D and a coordinate axis in 3D" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::slurry::walls::cylinder::dummyParticles
+(
+    const scalar dx,
+    const label nLayers,
+    std::vector<vec3>& x0,
+    std::vector<scalar>& volume
+) const
+{
+    const int ax = coordinateAxis(axis_);
+    const int e1 = (ax + 1) % 3, e2 = (ax + 2) % 3;
+
+    // Positions along the axis: one (2D) or a lattice over the box (3D)
+    std::vector<scalar> zs;
+    if (domain_.dimension() == 2)
+    {
+        zs.push_back(0);
+    }
+    else
+    {
+        const label nz = label(std::floor(domain_.length()[ax]/dx + 0.5));
+        for (label k = 0; k < nz; ++k)
+        {
+            zs.push_back(domain_.min()[ax] + (k + 0.5)*dx);
+        }
+    }
+    const scalar depth = (domain_.dimension() == 2) ? 1 : dx;
+
+    for (label layer = 0; layer < nLayers; ++layer)
+    {
+        const scalar r =
+            fluidInside_
+          ? radius_ + (layer + 0.5)*dx
+          : radius_ - (layer + 0.5)*dx;
+        if (r <= 0.25*dx)
+        {
+            break;
+        }
+        const label nTheta =
+            std::max(label(3), label(std::round(constant::mathematical::twoPi*r/dx)));
+        const scalar dTheta = constant::mathematical::twoPi/nTheta;
+        for (const scalar z : zs)
+        {
+            for (label k = 0; k < nTheta; ++k)
+            {
+                // Stagger alternate layers by half a spacing
+                const scalar theta = (k + 0.5*(layer % 2))*dTheta;
+                vec3 x = centre_;
+                x[e1] += r*std::cos(theta);
+                x[e2] += r*std::sin(theta);
+                if (domain_.dimension() == 3)
+                {
+                    x[ax] = z;
+                }
+                x0.push_back(x);
+                volume.push_back(r*dTheta*dx*depth);
+            }
+        }
+    }
+}
+
+
+void Foam::slurry::walls::cylinder::surface
+(
+    std::vector<vec3>& points,
+    std::vector<std::vector<label>>& faces
+) const
+{
+    const int ax = coordinateAxis(axis_);
+    const int e1 = (ax + 1) % 3, e2 = (ax + 2) % 3;
+    const scalar z0 =
+        domain_.dimension() == 3 ? domain_.min()[ax] : -0.2*radius_;
+    const scalar z1 =
+        domain_.dimension() == 3 ? domain_.max()[ax] : 0.2*radius_;
+    const label nSeg = 96;
+    const label start = label(points.size());
+    for (label k = 0; k < nSeg; ++k)
+    {
+        const scalar theta = constant::mathematical::twoPi*k/nSeg;
+        for (const scalar z : {z0, z1})
+        {
+            vec3 p = centre_;
+            p[e1] += radius_*std::cos(theta);
+            p[e2] += radius_*std::sin(theta);
+            p[ax] = z;
+            points.push_back(p);
+        }
+    }
+    for (label k = 0; k < nSeg; ++k)
+    {
+        const label a = start + 2*k, b = start + 2*((k + 1) % nSeg);
+        faces.push_back({a, b, b + 1, a + 1});
+    }
+}
+
+
+void Foam::slurry::walls::cylinder::writeInfo(Ostream& os) const
+{
+    os  << "cylinder radius " << radius_ << ", centre (" << centre_[0] << ' '
+        << centre_[1] << ' ' << centre_[2] << "), fluid "
+        << (fluidInside_ ? "inside" : "outside") << ", ";
+    motion_.writeInfo(os);
+}
+
+
+// ************************************************************************* //

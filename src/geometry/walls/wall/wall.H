@@ -1,0 +1,158 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::wall
+
+Description
+    Abstract base of the analytic walls (plane, cylinder), selected by the
+    keyword 'type' of a wall's dictionary, with an optional prescribed
+    motion (wallMotion):
+    \verbatim
+        walls
+        {
+            bob
+            {
+                type        cylinder;
+                centre      (0 0 0);
+                axis        (0 0 1);
+                radius      0.01333;
+                fluidSide   outside;     // the liquid is outside the bob
+                motion      { origin (0 0 0); axis (0 0 1); omega constant 10; }
+            }
+            cup { type cylinder; centre (0 0 0); axis (0 0 1); radius 0.01446; fluidSide inside; }
+        }
+    \endverbatim
+
+    Geometry is described in the wall's reference frame (t = 0); the
+    current frame is the reference frame moved by the motion's pose.  A
+    wall gives
+      - the signed distance of a point, positive on the fluid side, used to
+        detect particles that crossed it;
+      - layers of dummy particles behind it on a lattice of spacing dx
+        (the SPH wall boundary);
+      - a surface for VTK output.
+
+SourceFiles
+    wall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_wall_H
+#define slurry_wall_H
+
+#include "wallMotion.H"
+#include "domainBox.H"
+#include "runTimeSelectionTables.H"
+
+#include <vector>
+
+namespace Foam
+{
+namespace slurry
+{
+
+/*---------------------------------------------------------------------------*\
+                            Class wall Declaration
+\*---------------------------------------------------------------------------*/
+
+class wall
+{
+protected:
+
+    // Protected data
+
+        word name_;
+        wallMotion motion_;
+        domainBox domain_;
+
+
+    // Protected member functions
+
+        //- A unit coordinate axis (0, 1, 2) equal to +-v, or -1
+        static int coordinateAxis(const vec3& v);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("wall");
+
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        wall,
+        dictionary,
+        (
+            const word& name,
+            const dictionary& dict,
+            const domainBox& domain
+        ),
+        (name, dict, domain)
+    );
+
+
+    // Constructors
+
+        wall(const word& name, const dictionary& dict, const domainBox& domain);
+
+        static autoPtr<wall> New
+        (
+            const word& name,
+            const dictionary& dict,
+            const domainBox& domain
+        );
+
+        virtual ~wall() = default;
+
+
+    // Member functions
+
+        const word& name() const { return name_; }
+        const wallMotion& motion() const { return motion_; }
+
+        //- Signed distance in the reference frame, > 0 on the fluid side
+        virtual scalar signedDistance0(const vec3& x0) const = 0;
+
+        //- Signed distance of x at the given pose
+        scalar signedDistance(const vec3& x, const wallMotion::pose& p) const
+        {
+            return signedDistance0
+            (
+                p.rotation.transpose()*(x - p.origin) + motion_.origin()
+            );
+        }
+
+        //- Reference positions and volumes of nLayers layers of dummy
+        //  particles of spacing dx behind the wall
+        virtual void dummyParticles
+        (
+            const scalar dx,
+            const label nLayers,
+            std::vector<vec3>& x0,
+            std::vector<scalar>& volume
+        ) const = 0;
+
+        //- Surface in the reference frame: points and polygons
+        virtual void surface
+        (
+            std::vector<vec3>& points,
+            std::vector<std::vector<label>>& faces
+        ) const = 0;
+
+        //- Point about which the torque on the wall is reported
+        virtual vec3 torqueCentre() const { return motion_.origin(); }
+
+        virtual void writeInfo(Ostream& os) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

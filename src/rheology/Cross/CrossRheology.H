@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::rheologyModels::Cross
+
+Description
+    Cross (1965) fluid: shear thinning between a zero-shear and an
+    infinite-shear plateau,
+    \f[
+        \mu(\dot\gamma) = \mu_\infty
+          + \frac{\mu_0 - \mu_\infty}{1 + (\lambda\dot\gamma)^m}
+    \f]
+    with time constant \f$ \lambda \f$ [s] and rate exponent m [-]
+    (OpenFOAM's CrossPowerLaw writes the same law with m for the time
+    constant and n for the exponent).  mu_inf <= mu_0 is required, so the
+    viscosity decreases from mu_0 at rest: bounded without
+    regularisation, maxViscosity = mu_0 (less with gammaDotMin or muMax).
+    gammaDotMin, muMin and muMax are optional, off by default.
+
+    Reference:
+    \verbatim
+        Cross, M. M. (1965). Rheology of non-Newtonian fluids: a new flow
+        equation for pseudoplastic systems. Journal of Colloid Science,
+        20(5), 417-437.
+    \endverbatim
+
+Usage
+    In constant/rheologyProperties:
+    \verbatim
+        rheologyModel   Cross;
+
+        CrossCoeffs
+        {
+            mu0     1;          // zero-shear viscosity [Pa s]
+            muInf   0.001;      // infinite-shear viscosity [Pa s]
+            lambda  0.5;        // time constant [s]
+            m       0.7;        // rate exponent [-]
+        }
+    \endverbatim
+
+    \table
+        Property    | Description                          | Required | Default
+        mu0         | zero-shear viscosity [Pa s], > 0     | yes      |
+        muInf       | infinite-shear viscosity [Pa s] (1)  | yes      |
+        lambda      | time constant [s], > 0               | yes      |
+        m           | rate exponent [-], > 0               | yes      |
+        gammaDotMin | shear-rate floor [1/s], >= 0         | no       | 0
+        muMin       | lower viscosity clamp [Pa s], >= 0   | no       | 0
+        muMax       | upper viscosity clamp [Pa s], > 0    | no       | none
+    \endtable
+    (1) In [0, mu0].
+
+SourceFiles
+    CrossFormula.H
+    CrossRheology.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_rheologyModels_Cross_H
+#define slurry_rheologyModels_Cross_H
+
+#include "rheologyModel.H"
+#include "CrossFormula.H"
+
+namespace Foam
+{
+namespace slurry
+{
+namespace rheologyModels
+{
+
+/*---------------------------------------------------------------------------*\
+                            Class Cross Declaration
+\*---------------------------------------------------------------------------*/
+
+class Cross final
+:
+    public rheologyModel
+{
+    // Private data
+
+        CrossCoeffs coeffs_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("Cross");
+
+
+    // Constructors
+
+        //- Construct from the contents of rheologyProperties
+        explicit Cross(const dictionary& dict);
+
+
+    // Member functions
+
+        //- The coefficients
+        const CrossCoeffs& coeffs() const
+        {
+            return coeffs_;
+        }
+
+        double viscosity(const double gammaDot) const override;
+
+        void correct
+        (
+            const double* gammaDot,
+            double* mu,
+            const std::size_t n
+        ) const override;
+
+        void writeInfo(Ostream& os) const override;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace rheologyModels
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,133 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::rheologyModels::powerLaw
+
+Description
+    Power-law (Ostwald-de Waele) fluid, the slurry model of Chen,
+    Glowinski & Wheeler (2020, eq 16):
+    \f[
+        \mu(\dot\gamma) = K \dot\gamma^{\,n-1}
+    \f]
+    with K the flow consistency index [Pa s^n] and n the flow behaviour
+    index [-] (n < 1 shear thinning, n > 1 shear thickening, n = 1
+    Newtonian with mu = K).
+
+    Regularisation (viscosityLimits.H): the formula is evaluated at
+    max(gammaDot, gammaDotMin) and clamped to [muMin, muMax].  For n < 1
+    the law is infinite at rest: if neither gammaDotMin nor muMax is
+    given, gammaDotMin = 1e-3 1/s (printed by writeInfo as a default), so
+    maxViscosity = K 1e-3^(n-1).  For n > 1 the viscosity grows without
+    bound with the shear rate and muMax is required.
+
+    Reference:
+    \verbatim
+        Chen, W., Glowinski, D., & Wheeler, C. (2020). Modelling mineral
+        slurries using coupled discrete element method and smoothed
+        particle hydrodynamics. Powder Technology.
+        doi:10.1016/j.powtec.2020.02.011
+    \endverbatim
+
+Usage
+    In constant/rheologyProperties:
+    \verbatim
+        rheologyModel   powerLaw;
+
+        powerLawCoeffs
+        {
+            K           1.49;   // flow consistency index [Pa s^n]
+            n           0.132;  // flow behaviour index [-]
+            gammaDotMin 0.1;    // optional shear-rate floor [1/s]
+            muMax       50;     // optional viscosity cap [Pa s]
+        }
+    \endverbatim
+    (K and n: the 30 % copper slurry as read from the extracted text of
+    the paper's Table 1, whose column order is uncertain: see
+    concentrationTable.)
+
+    \table
+        Property    | Description                        | Required | Default
+        K           | consistency index [Pa s^n], > 0    | yes      |
+        n           | flow behaviour index [-], > 0      | yes      |
+        gammaDotMin | shear-rate floor [1/s], >= 0       | no       | (1)
+        muMin       | lower viscosity clamp [Pa s], >= 0 | no       | 0
+        muMax       | upper viscosity clamp [Pa s], > 0  | (2)      | none
+    \endtable
+    (1) 1e-3 if n < 1 and muMax is not given, else 0.
+    (2) Required if n > 1.
+
+SourceFiles
+    powerLawFormula.H
+    powerLawRheology.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_rheologyModels_powerLaw_H
+#define slurry_rheologyModels_powerLaw_H
+
+#include "rheologyModel.H"
+#include "powerLawFormula.H"
+
+namespace Foam
+{
+namespace slurry
+{
+namespace rheologyModels
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class powerLaw Declaration
+\*---------------------------------------------------------------------------*/
+
+class powerLaw final
+:
+    public rheologyModel
+{
+    // Private data
+
+        powerLawCoeffs coeffs_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("powerLaw");
+
+
+    // Constructors
+
+        //- Construct from the contents of rheologyProperties
+        explicit powerLaw(const dictionary& dict);
+
+
+    // Member functions
+
+        //- The coefficients
+        const powerLawCoeffs& coeffs() const
+        {
+            return coeffs_;
+        }
+
+        double viscosity(const double gammaDot) const override;
+
+        void correct
+        (
+            const double* gammaDot,
+            double* mu,
+            const std::size_t n
+        ) const override;
+
+        void writeInfo(Ostream& os) const override;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace rheologyModels
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

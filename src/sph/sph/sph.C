@@ -1,0 +1,628 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "sph.H"
+#include "inputChecks.H"
+#include "addToRunTimeSelectionTable.H"
+#include "Time.H"
+#include "OSspecific.H"
+
+#include <algorithm>
+#include <sstream>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace slurry
+{
+namespace particleModels
+{
+    defineTypeNameAndDebug(sph, 0);
+    addToRunTimeSelectionTable(particleModel, sph, dictionary);
+}
+}
+}
+
+namespace
+{
+
+Foam::IOobject caseDict(const Foam::Time& runTime, const Foam::word& name)
+{
+    return Foam::IOobject
+    (
+        name,
+        runTime.constant(),
+        runTime,
+        Foam::IOobject::MUST_READ,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
+}
+
+std::string str(const Foam::slurry::vec3& v)
+{
+    std::ostringstream os;
+    os << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
+    return os.str();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::slurry::particleModels::sph::readSettings()
+{
+    const dictionary& d = sphDict_;
+    input::checkEntries
+    (
+        d,
+        {
+            "kernel", "particleSpacing", "hByDx", "referenceDensity",
+            "speedOfSound", "referenceVelocity", "backgroundPressure",
+            "viscousTerm", "shearRateCorrection", "densityDiffusion",
+            "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
+            "walls"
+        }
+    );
+
+    wordList kernelNames;
+    for (const std::string& n : kernels::names())
+    {
+        kernelNames.append(word(n));
+    }
+    const word k = input::readChoice(d, "kernel", kernelNames);
+    kernel_ = kernels::kernelType(kernelNames.find(k));
+
+    dx_ = input::readPositive(d, "particleSpacing", "particle spacing [m]");
+    h_ = dx_*input::readInRange(d, "hByDx", 1.0, 3.0, "smoothing length ratio h/dx");
+
+    eos_.rho0 = input::readPositive(d, "referenceDensity", "density [kg/m^3]");
+    eos_.gamma = 7;
+    eos_.pBackground = d.getOrDefault<scalar>("backgroundPressure", 0);
+    const bool hasC = d.found("speedOfSound");
+    const bool hasV = d.found("referenceVelocity");
+    if (hasC == hasV)
+    {
+        FatalIOErrorInFunction(d)
+            << "Dictionary " << d.name() << " must give exactly one of"
+            << " 'speedOfSound' [m/s] and 'referenceVelocity' [m/s]"
+            << " (c0 = 10 V, paper eq 18)" << nl << exit(FatalIOError);
+    }
+    eos_.c0 =
+        hasC
+      ? input::readPositive(d, "speedOfSound", "speed of sound [m/s]")
+      : 10*input::readPositive(d, "referenceVelocity", "reference velocity [m/s]");
+
+    const word v = input::readChoice(d, "viscousTerm", {"monaghanCleary", "morris"});
+    viscous_ = (v == "morris") ? viscousForm::morris : viscousForm::monaghanCleary;
+    xi_ = dim_ + 2;
+
+    gradientCorrection_ = d.getOrDefault<Switch>("shearRateCorrection", false);
+    delta_ = input::readInRangeOrDefault
+    (
+        d, "densityDiffusion", 0, 1, 0, "density diffusion coefficient delta"
+    );
+    maxDensityVariation_ = input::readInRangeOrDefault
+    (
+        d, "maxDensityVariation", 1e-3, 10, 0.3, "relative density variation"
+    );
+
+    cfl_ = 0.25;
+    viscousNumber_ = 0.125;
+    forceNumber_ = 0.25;
+    if (const dictionary* ts = d.findDict("timeStep"))
+    {
+        input::checkEntries(*ts, {"cfl", "viscous", "force"});
+        cfl_ = input::readInRangeOrDefault(*ts, "cfl", 1e-6, 2, cfl_, "CFL number");
+        viscousNumber_ = input::readInRangeOrDefault
+        (
+            *ts, "viscous", 1e-6, 2, viscousNumber_, "viscous number"
+        );
+        forceNumber_ = input::readInRangeOrDefault
+        (
+            *ts, "force", 1e-6, 2, forceNumber_, "force number"
+        );
+    }
+
+    wallLayers_ = label(std::ceil(2*h_/dx_));
+    if (d.found("wallLayers"))
+    {
+        wallLayers_ = input::readLabelAtLeast(d, "wallLayers", 1, "wall layers");
+    }
+    loadInterval_ = 1;
+    if (const dictionary* wl = d.findDict("wallLoads"))
+    {
+        input::checkEntries(*wl, {"writeInterval"});
+        loadInterval_ = input::readLabelAtLeast
+        (
+            *wl, "writeInterval", 1, "wall-load write interval [steps]"
+        );
+    }
+}
+
+
+void Foam::slurry::particleModels::sph::makeWalls()
+{
+    if (const dictionary* wd = sphDict_.findDict("walls"))
+    {
+        for (const entry& e : *wd)
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(*wd)
+                    << "Entry '" << e.keyword() << "' in " << wd->name()
+                    << " must be a wall sub-dictionary" << nl
+                    << exit(FatalIOError);
+            }
+            walls_.append(wall::New(e.keyword(), e.dict(), context_.domain));
+        }
+    }
+
+    std::vector<scalar> volume;
+    forAll(walls_, w)
+    {
+        const std::size_t before = wx0_.size();
+        walls_[w].dummyParticles(dx_, wallLayers_, wx0_, volume);
+        wWall_.resize(wx0_.size(), int(w));
+        for (std::size_t k = before; k < wx0_.size(); ++k)
+        {
+            if (!context_.domain.contains(wx0_[k]))
+            {
+                FatalIOErrorInFunction(sphDict_)
+                    << "Dummy particles of wall '" << walls_[w].name()
+                    << "' (" << wallLayers_ << " layers of spacing " << dx_
+                    << ") reach " << str(wx0_[k]).c_str()
+                    << ", outside the domain of constant/sphDemProperties:"
+                    << " enlarge the domain by " << wallLayers_*dx_
+                    << " m beyond the wall" << nl << exit(FatalIOError);
+            }
+        }
+    }
+
+    const std::size_t nW = wx0_.size();
+    wx_ = wx0_;
+    wv_.assign(nW, vec3::Zero());
+    wa_.assign(nW, vec3::Zero());
+    wvGhost_.assign(nW, vec3::Zero());
+    wP_.assign(nW, 0);
+    wRho_.assign(nW, eos_.rho0);
+    wMass_.resize(nW);
+    for (std::size_t k = 0; k < nW; ++k)
+    {
+        wMass_[k] = eos_.rho0*volume[k];
+    }
+    loads_.assign(walls_.size(), wallLoad());
+}
+
+
+void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
+{
+    forAll(walls_, w)
+    {
+        const wallMotion& m = walls_[w].motion();
+        if (!m.moving())
+        {
+            continue;
+        }
+        const wallMotion::pose p = m.at(t);
+        const vec3 o0 = m.origin();
+        const std::size_t n = wx0_.size();
+        #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            if (wWall_[k] != w)
+            {
+                continue;
+            }
+            wx_[k] = p.position(wx0_[k], o0);
+            context_.domain.wrap(wx_[k]);
+            wv_[k] = p.velocityAt(wx_[k]);
+            wa_[k] = p.accelerationAt(wx_[k]);
+        }
+    }
+}
+
+
+void Foam::slurry::particleModels::sph::search(const vec3* x)
+{
+    const std::size_t nF = set_.size();
+    const std::size_t nW = wx_.size();
+    allX_.resize(nF + nW);
+    std::copy(x, x + nF, allX_.begin());
+    std::copy(wx_.begin(), wx_.end(), allX_.begin() + nF);
+    cells_->build(allX_.data(), allX_.size());
+    list_.build(*cells_, allX_.data(), allX_.size());
+}
+
+
+void Foam::slurry::particleModels::sph::computeDerivatives
+(
+    const scalar t,
+    const vec3* v,
+    const scalar* rho
+)
+{
+    placeWalls(t);
+    search(set_.position());
+
+    evaluate(v, rho);
+    ++nEvaluations_;
+}
+
+
+void Foam::slurry::particleModels::sph::writeLoads(const scalar t)
+{
+    if (walls_.empty())
+    {
+        return;
+    }
+    if (!loadFile_)
+    {
+        const Time& runTime = context_.runTime;
+        const fileName dir =
+            runTime.path()/"postProcessing"/"wallLoads"
+           /runTime.timeName(runTime.startTime().value());
+        mkDir(dir);
+        loadFile_.reset(new OFstream(dir/"wallLoads.dat"));
+        OFstream& os = *loadFile_;
+        os  << "# Force [N] and torque [N m] of the fluid on each wall"
+            << (dim_ == 2 ? " (2D: per metre of depth)" : "") << nl
+            << "# torque about the wall's centre; p: pressure part,"
+            << " v: viscous part; axial: torque component along the"
+            << " motion axis (total)" << nl << "# Time";
+        forAll(walls_, w)
+        {
+            const word& n = walls_[w].name();
+            for (const char* part : {"Fp", "Fv", "Tp", "Tv"})
+            {
+                for (const char* c : {"x", "y", "z"})
+                {
+                    os  << ' ' << n << ':' << part << c;
+                }
+            }
+            os  << ' ' << n << ":Taxial";
+        }
+        os  << endl;
+        os.precision(10);
+    }
+    OFstream& os = *loadFile_;
+    os  << t;
+    forAll(walls_, w)
+    {
+        const wallLoad& l = loads_[w];
+        for (const vec3* v :
+            {&l.forcePressure, &l.forceViscous, &l.torquePressure,
+             &l.torqueViscous})
+        {
+            os  << ' ' << (*v)[0] << ' ' << (*v)[1] << ' ' << (*v)[2];
+        }
+        os  << ' '
+            << (l.torquePressure + l.torqueViscous).dot
+               (
+                   walls_[w].motion().axis()
+               );
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::slurry::particleModels::sph::sph
+(
+    particleSet& set,
+    const dictionary& dict,
+    const solverContext& context
+)
+:
+    particleModel(set, dict, context),
+    sphDict_(caseDict(context.runTime, "sphProperties")),
+    rheologyDict_(caseDict(context.runTime, "rheologyProperties")),
+    dim_(context.domain.dimension()),
+    initialised_(false),
+    time_(0),
+    nEvaluations_(0)
+{
+    input::checkEntries(dict, {"model"});
+    readSettings();
+    rheology_ = rheologyModel::New(rheologyDict_);
+
+    try
+    {
+        cells_.reset(new cellLinkedList(context.domain, 2*h_));
+    }
+    catch (const std::exception& err)
+    {
+        FatalIOErrorInFunction(sphDict_)
+            << "Neighbour search with support 2h = " << 2*h_ << " m: "
+            << err.what() << nl << exit(FatalIOError);
+    }
+
+    makeWalls();
+
+    set_.add<double>("density", outputAndRestart, eos_.rho0);
+    set_.add<double>("mass", restart, 0.0);
+    set_.add<vec3>("acceleration", restart, vec3::Zero());
+    set_.add<double>("densityRate", restart, 0.0);
+    set_.add<double>("pressure", output, 0.0);
+    set_.add<double>("viscosity", outputAndRestart, 0.0);
+    if (!rheology_->isNewtonian())
+    {
+        set_.add<double>("shearRate", output, 0.0);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::slurry::particleModels::sph::start()
+{
+    const std::size_t n = set_.size();
+    time_ = context_.runTime.value();
+
+    double* m = set_.get<double>("mass").begin();
+    const double* V = set_.found("volume") ? set_.get<double>("volume").begin() : nullptr;
+    const double V0 = std::pow(dx_, dim_);
+    double volumeError = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!(m[i] > 0))
+        {
+            m[i] = eos_.rho0*(V ? V[i] : V0);
+        }
+        if (V)
+        {
+            volumeError = std::max(volumeError, std::abs(V[i]/V0 - 1));
+        }
+    }
+    if (volumeError > 0.25)
+    {
+        WarningInFunction
+            << "particle volumes of set '" << set_.name().c_str()
+            << "' differ from particleSpacing^" << dim_ << " by up to "
+            << 100*volumeError << " %: is particleSpacing in"
+            << " constant/sphProperties the spacing of system/fillDict?"
+            << endl;
+    }
+
+    // Viscosity of a Newtonian liquid is set once
+    double* mu = set_.get<double>("viscosity").begin();
+    if (rheology_->isNewtonian())
+    {
+        const double mu0 = rheology_->viscosity(0);
+        std::fill(mu, mu + n, mu0);
+    }
+
+    if (!initialised_)
+    {
+        computeDerivatives
+        (
+            time_,
+            set_.velocity(),
+            set_.get<double>("density").begin()
+        );
+        initialised_ = true;
+    }
+    else
+    {
+        // Wall positions and the search at the restart time, for check()
+        // and for the first step (derivatives come from the checkpoint)
+        placeWalls(time_);
+    }
+}
+
+
+Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
+{
+    const std::size_t n = set_.size();
+    const vec3* v = set_.velocity();
+    const vec3* a = set_.get<vec3>("acceleration").begin();
+    const double* mu = set_.get<double>("viscosity").begin();
+    double v2 = 0, a2 = 0, muMax = 0;
+
+    #pragma omp parallel for reduction(max:v2, a2, muMax) schedule(static) if(n >= parallelThreshold)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        v2 = std::max(v2, v[i].squaredNorm());
+        a2 = std::max(a2, a[i].squaredNorm());
+        muMax = std::max(muMax, mu[i]);
+    }
+    for (const vec3& w : wv_)
+    {
+        v2 = std::max(v2, w.squaredNorm());
+    }
+
+    scalar dt = cfl_*h_/(eos_.c0 + std::sqrt(v2));
+    if (muMax > 0)
+    {
+        // The monaghanCleary sum acts as nu [lap v + 2 grad div v]: its
+        // compressive modes diffuse at 3 nu, so its step is 3 times shorter
+        const scalar modeFactor =
+            (viscous_ == viscousForm::monaghanCleary) ? 3 : 1;
+        dt = min(dt, viscousNumber_*eos_.rho0*h_*h_/(modeFactor*muMax));
+    }
+    if (a2 > 0)
+    {
+        dt = min(dt, forceNumber_*std::sqrt(h_/std::sqrt(a2)));
+    }
+    return dt;
+}
+
+
+void Foam::slurry::particleModels::sph::evolve
+(
+    const scalar t,
+    const scalar dt
+)
+{
+    const std::size_t n = set_.size();
+    vec3* x = set_.position();
+    vec3* v = set_.velocity();
+    vec3* a = set_.get<vec3>("acceleration").begin();
+    double* rho = set_.get<double>("density").begin();
+    double* drho = set_.get<double>("densityRate").begin();
+    const domainBox& box = context_.domain;
+    const double half = 0.5*dt;
+
+    vEval_.resize(n);
+    rhoEval_.resize(n);
+
+    // Kick (half step) and drift; predicted end-of-step velocity and
+    // density for the force evaluation
+    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        v[i] += half*a[i];
+        rho[i] += half*drho[i];
+        x[i] += dt*v[i];
+        box.wrap(x[i]);
+        vEval_[i] = v[i] + half*a[i];
+        rhoEval_[i] = rho[i] + half*drho[i];
+    }
+
+    time_ = t + dt;
+    computeDerivatives(time_, vEval_.data(), rhoEval_.data());
+
+    // Kick (second half) with the new derivatives
+    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        v[i] += half*a[i];
+        rho[i] += half*drho[i];
+    }
+
+    if (context_.runTime.timeIndex() % loadInterval_ == 0)
+    {
+        writeLoads(time_);
+    }
+}
+
+
+std::string Foam::slurry::particleModels::sph::check() const
+{
+    const std::size_t n = set_.size();
+    const vec3* x = set_.position();
+    const double* rho = set_.get<double>("density").begin();
+    const double lo = eos_.rho0*(1 - maxDensityVariation_);
+    const double hi = eos_.rho0*(1 + maxDensityVariation_);
+
+    std::size_t bad = n;
+    #pragma omp parallel for reduction(min:bad) schedule(static) if(n >= parallelThreshold)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!(rho[i] >= lo && rho[i] <= hi))
+        {
+            bad = std::min(bad, i);
+        }
+    }
+    if (bad < n)
+    {
+        std::ostringstream os;
+        os  << "density blow-up: particle " << set_.id()[bad] << " at "
+            << str(x[bad]) << " has density " << rho[bad]
+            << " kg/m^3, outside rho0 (1 +- " << maxDensityVariation_
+            << ") = [" << lo << ", " << hi << "] (speed of sound "
+            << eos_.c0 << " m/s too low, or time step too large?)";
+        return os.str();
+    }
+
+    forAll(walls_, w)
+    {
+        const wallMotion::pose p = walls_[w].motion().at(time_);
+        std::size_t crossed = n;
+        double dist = 0;
+        #pragma omp parallel for reduction(min:crossed) schedule(static) if(n >= parallelThreshold)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (walls_[w].signedDistance(x[i], p) < 0)
+            {
+                crossed = std::min(crossed, i);
+            }
+        }
+        if (crossed < n)
+        {
+            dist = walls_[w].signedDistance(x[crossed], p);
+            std::ostringstream os;
+            os  << "particle " << set_.id()[crossed] << " at "
+                << str(x[crossed]) << " crossed wall '"
+                << walls_[w].name() << "' (" << -dist
+                << " m behind it)";
+            return os.str();
+        }
+    }
+    return std::string();
+}
+
+
+void Foam::slurry::particleModels::sph::saveState
+(
+    std::map<std::string, double>& s
+) const
+{
+    s[set_.name() + ".sph.initialised"] = initialised_ ? 1 : 0;
+}
+
+
+void Foam::slurry::particleModels::sph::restoreState
+(
+    const std::map<std::string, double>& s
+)
+{
+    const auto it = s.find(set_.name() + ".sph.initialised");
+    initialised_ = (it != s.end() && it->second > 0);
+}
+
+
+void Foam::slurry::particleModels::sph::wallSurfaces
+(
+    std::vector<vec3>& points,
+    std::vector<std::vector<label>>& faces,
+    std::vector<label>& index
+) const
+{
+    forAll(walls_, w)
+    {
+        const std::size_t nf = faces.size();
+        walls_[w].surface(points, faces);
+        index.resize(faces.size(), label(w));
+        (void)nf;
+    }
+}
+
+
+void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
+{
+    os  << "    model               " << typeName << " (constant/sphProperties)" << nl
+        << "    kernel              " << kernels::names()[int(kernel_)].c_str()
+        << ", support 2h = " << 2*h_ << " m" << nl
+        << "    particleSpacing     " << dx_ << " m, h = " << h_ << " m" << nl
+        << "    referenceDensity    " << eos_.rho0 << nl
+        << "    speedOfSound        " << eos_.c0 << " m/s (Tait, gamma 7, B = "
+        << eos_.B() << " Pa)" << nl
+        << "    backgroundPressure  " << eos_.pBackground << nl
+        << "    viscousTerm         "
+        << (viscous_ == viscousForm::morris ? "morris" : "monaghanCleary")
+        << (viscous_ == viscousForm::morris ? "" : " (xi = d + 2)") << nl
+        << "    shearRateCorrection " << Switch(gradientCorrection_) << nl
+        << "    densityDiffusion    " << delta_ << nl
+        << "    maxDensityVariation " << maxDensityVariation_ << nl
+        << "    timeStep            cfl " << cfl_ << ", viscous "
+        << viscousNumber_ << ", force " << forceNumber_ << nl
+        << "    rheology            ";
+    rheology_->writeInfo(os);
+    os  << nl << "    walls               " << walls_.size() << ", "
+        << wx0_.size() << " dummy particles in " << wallLayers_
+        << " layers" << nl;
+    forAll(walls_, w)
+    {
+        os  << "      " << walls_[w].name() << ": ";
+        walls_[w].writeInfo(os);
+        os  << nl;
+    }
+}
+
+
+// ************************************************************************* //

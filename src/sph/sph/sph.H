@@ -1,0 +1,302 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::particleModels::sph
+
+Description
+    Weakly compressible SPH liquid with generalised-Newtonian viscosity
+    (Chen, Glowinski & Wheeler 2020, eqs 14-18), selected as 'model sph;'
+    for a particle set in constant/sphDemProperties.  Settings are read
+    from constant/sphProperties, the viscosity model from
+    constant/rheologyProperties (see rheologyModel).
+
+    Continuity (eq 14), with optional density diffusion (Molteni &
+    Colagrossi 2009, coefficient delta):
+    \f[
+        \frac{d\rho_a}{dt} = \sum_b m_b v_{ab}\cdot\nabla_a W_{ab}
+          + 2\delta h c_0 \sum_b V_b (\rho_b - \rho_a)
+            \frac{-r_{ab}\cdot\nabla_a W_{ab}}{r_{ab}^2 + \eta^2}
+    \f]
+    Momentum (eq 15), pressure part
+    \f$ -\sum_b m_b (P_a/\rho_a^2 + P_b/\rho_b^2)\nabla_a W_{ab} + g \f$
+    and viscous part either
+      - monaghanCleary (the paper's harmonic-mean form):
+        \f$ \sum_b m_b \xi \frac{4\mu_a\mu_b}{\rho_a\rho_b(\mu_a+\mu_b)}
+            \frac{v_{ab}\cdot r_{ab}}{r_{ab}^2+\eta^2}\nabla_a W_{ab} \f$,
+        with \f$ \xi = d + 2 \f$ (4 in 2D, 5 in 3D): for any normalised
+        radial kernel the sum tends to
+        \f$ \frac{1}{2(d+2)}[\nabla^2 v + 2\nabla(\nabla\cdot v)] \f$ times
+        \f$ 2\mu/\rho \f$ for uniform viscosity, so this xi recovers
+        \f$ \mu\nabla^2 v/\rho \f$ in incompressible flow (derivation in
+        the README; proved by the Poiseuille and Couette tests);
+      - morris (Morris, Fox & Zhu 1997):
+        \f$ \sum_b m_b \frac{\mu_a+\mu_b}{\rho_a\rho_b}
+            \frac{r_{ab}\cdot\nabla_a W_{ab}}{r_{ab}^2+\eta^2} v_{ab} \f$.
+    \f$ \eta^2 = 0.01 h^2 \f$.  Tait equation of state (taitEquation.H).
+
+    Shear rate \f$ \dot\gamma = \sqrt{2 D:D} \f$ from the SPH velocity
+    gradient \f$ \nabla v_a = \sum_b V_b (v_b - v_a)\otimes\nabla_a W_{ab} \f$,
+    optionally corrected by the inverse of
+    \f$ \sum_b V_b (x_b - x_a)\otimes\nabla_a W_{ab} \f$ (Bonet & Lok 1999);
+    the viscosity of every particle then follows from the rheology model.
+    Newtonian liquids skip this pass.
+
+    Walls: dummy particles (Adami, Hu & Adams 2012) in wallLayers layers
+    behind each wall of the 'walls' dictionary (plane, cylinder; see wall),
+    moving with the wall.  Their pressure is extrapolated from the fluid,
+    \f$ P_w = [\sum_f P_f W_{wf} + (g - a_w)\cdot\sum_f \rho_f r_{wf}
+    W_{wf}] / \sum_f W_{wf} \f$, their density follows from the EOS, and for
+    no-slip their velocity in the viscous term is \f$ 2 v_w - \hat v_f \f$
+    (Shepard average of the fluid velocity).  The force and torque of the
+    fluid on every wall (pressure and viscous parts) are written to
+    postProcessing/wallLoads/<startTime>/wallLoads.dat; in 2D per unit
+    depth.
+
+    Time integration: kick-drift-kick leapfrog, one force evaluation per
+    step, accelerations and density rates kept in the checkpoint so that
+    restarts are exact.  Time-step limits (adjustTimeStep yes):
+    \f[
+        \Delta t \le C_{cfl}\frac{h}{c_0 + |v|_{max}},\quad
+        \Delta t \le C_{visc}\frac{\rho_0 h^2}{\mu_{max}},\quad
+        \Delta t \le C_f \sqrt{h/|a|_{max}}
+    \f]
+    with \f$ \mu_{max} \f$ the current largest apparent viscosity (times 3
+    for monaghanCleary, whose compressive modes diffuse at 3 nu).
+
+    Failure detection: a particle beyond a wall, or a density outside
+    \f$ \rho_0 (1 \pm \f$ maxDensityVariation\f$ ) \f$, stops the run (the
+    solver then writes the last good state).
+
+Usage
+    constant/sphProperties:
+    \verbatim
+        kernel              wendlandC2;     // wendlandC2 | wendlandC4 | cubicSpline
+        particleSpacing     1e-4;           // dx [m], as in system/fillDict
+        hByDx               1.3;            // smoothing length h = hByDx dx
+        referenceDensity    1000;           // rho0 [kg/m^3]
+        speedOfSound        1.0;            // c0 [m/s], or:
+        // referenceVelocity 0.1;           // c0 = 10 V (paper eq 18)
+        backgroundPressure  0;              // optional [Pa]
+        viscousTerm         monaghanCleary; // monaghanCleary | morris
+        shearRateCorrection false;          // optional kernel-gradient correction
+        densityDiffusion    0;              // optional delta (0.1 typical)
+        maxDensityVariation 0.3;            // optional failure threshold
+        timeStep            { cfl 0.25; viscous 0.125; force 0.25; }  // optional
+        wallLayers          3;              // optional, default ceil(2h/dx)
+        wallLoads           { writeInterval 1; }   // optional [steps]
+        walls
+        {
+            floor { type plane; point (0 0 0); normal (0 1 0); }
+        }
+    \endverbatim
+
+SourceFiles
+    sph.C
+    sphSweeps.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_particleModels_sph_H
+#define slurry_particleModels_sph_H
+
+#include "particleModel.H"
+#include "neighbourList.H"
+#include "sphKernels.H"
+#include "taitEquation.H"
+#include "rheologyModel.H"
+#include "wall.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "PtrList.H"
+
+#include <memory>
+
+namespace Foam
+{
+namespace slurry
+{
+namespace particleModels
+{
+
+/*---------------------------------------------------------------------------*\
+                             Class sph Declaration
+\*---------------------------------------------------------------------------*/
+
+class sph
+:
+    public particleModel
+{
+public:
+
+    enum class viscousForm { monaghanCleary, morris };
+
+    //- Force and torque of the fluid on one wall
+    struct wallLoad
+    {
+        vec3 forcePressure = vec3::Zero();
+        vec3 forceViscous = vec3::Zero();
+        vec3 torquePressure = vec3::Zero();
+        vec3 torqueViscous = vec3::Zero();
+
+        wallLoad& operator+=(const wallLoad& o)
+        {
+            forcePressure += o.forcePressure;
+            forceViscous += o.forceViscous;
+            torquePressure += o.torquePressure;
+            torqueViscous += o.torqueViscous;
+            return *this;
+        }
+    };
+
+
+private:
+
+    // Settings
+
+        IOdictionary sphDict_;
+        IOdictionary rheologyDict_;
+
+        kernels::kernelType kernel_;
+        int dim_;
+        scalar dx_;
+        scalar h_;
+        taitEquation eos_;
+        viscousForm viscous_;
+        scalar xi_;
+        bool gradientCorrection_;
+        scalar delta_;
+        scalar maxDensityVariation_;
+        scalar cfl_;
+        scalar viscousNumber_;
+        scalar forceNumber_;
+        label wallLayers_;
+        label loadInterval_;
+
+        autoPtr<rheologyModel> rheology_;
+        PtrList<wall> walls_;
+
+
+    // Dummy wall particles (structure of arrays)
+
+        std::vector<vec3> wx0_;        //- reference positions
+        std::vector<vec3> wx_;         //- current positions
+        std::vector<vec3> wv_;         //- prescribed velocities
+        std::vector<vec3> wa_;         //- prescribed accelerations
+        std::vector<vec3> wvGhost_;    //- no-slip velocity 2 v_w - v_f
+        std::vector<scalar> wP_;
+        std::vector<scalar> wRho_;
+        std::vector<scalar> wMass_;
+        std::vector<int> wWall_;       //- index of the wall
+
+
+    // Neighbour search over fluid and dummies
+
+        std::unique_ptr<cellLinkedList> cells_;
+        neighbourList list_;
+        std::vector<vec3> allX_;
+
+
+    // Scratch
+
+        std::vector<vec3> vEval_;
+        std::vector<scalar> rhoEval_;
+
+
+    // State
+
+        bool initialised_;
+        scalar time_;
+        std::vector<wallLoad> loads_;
+        label nEvaluations_;
+        std::unique_ptr<OFstream> loadFile_;
+
+
+    // Private member functions
+
+        void readSettings();
+        void makeWalls();
+
+        //- Dummy positions, velocities and accelerations at time t
+        void placeWalls(const scalar t);
+
+        void search(const vec3* x);
+
+        //- Accelerations and density rates of the state (x, v, rho) at t
+        void computeDerivatives
+        (
+            const scalar t,
+            const vec3* v,
+            const scalar* rho
+        );
+
+        //- The sweeps for the selected kernel (sphSweeps.C)
+        void evaluate(const vec3* v, const scalar* rho);
+
+        template<class Kernel>
+        void wallPass(const Kernel& K, const vec3* v, const scalar* rho);
+
+        template<class Kernel>
+        void shearRatePass(const Kernel& K, const vec3* v, const scalar* rho);
+
+        template<class Kernel>
+        void forcePass(const Kernel& K, const vec3* v, const scalar* rho);
+
+        template<template<int> class Kernel>
+        void dispatch(const vec3* v, const scalar* rho);
+
+        void writeLoads(const scalar t);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("sph");
+
+
+    // Constructors
+
+        sph
+        (
+            particleSet& set,
+            const dictionary& dict,
+            const solverContext& context
+        );
+
+
+    // Member functions
+
+        //- Smoothing length [m]
+        scalar h() const { return h_; }
+
+        //- Loads of the last evaluation, one per wall
+        const std::vector<wallLoad>& wallLoads() const { return loads_; }
+
+        const PtrList<wall>& walls() const { return walls_; }
+
+        scalar cutoff() const override { return 2*h_; }
+        void start() override;
+        scalar maxDeltaT() const override;
+        void evolve(const scalar t, const scalar dt) override;
+        std::string check() const override;
+        void saveState(std::map<std::string, double>& s) const override;
+        void restoreState(const std::map<std::string, double>& s) override;
+        void wallSurfaces
+        (
+            std::vector<vec3>& points,
+            std::vector<std::vector<label>>& faces,
+            std::vector<label>& index
+        ) const override;
+        void writeInfo(Ostream& os) const override;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace particleModels
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

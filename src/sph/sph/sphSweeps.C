@@ -1,0 +1,312 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    The particle sweeps of the SPH model, templated on the kernel and the
+    dimension (dispatched once per evaluation): wall extrapolation, shear
+    rate, and the continuity/momentum sums.  Each sweep gathers into the
+    particle it visits (full neighbour lists), so no atomics are needed.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sph.H"
+
+#include <Eigen/Dense>
+
+#ifdef _OPENMP
+    #include <omp.h>
+#endif
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::slurry::particleModels::sph::evaluate
+(
+    const vec3* v,
+    const scalar* rho
+)
+{
+    switch (kernel_)
+    {
+        case kernels::kernelType::wendlandC2:
+            dispatch<kernels::wendlandC2>(v, rho);
+            break;
+        case kernels::kernelType::wendlandC4:
+            dispatch<kernels::wendlandC4>(v, rho);
+            break;
+        case kernels::kernelType::cubicSpline:
+            dispatch<kernels::cubicSpline>(v, rho);
+            break;
+    }
+}
+
+
+template<template<int> class Kernel>
+void Foam::slurry::particleModels::sph::dispatch
+(
+    const vec3* v,
+    const scalar* rho
+)
+{
+    if (dim_ == 2)
+    {
+        const Kernel<2> K(h_);
+        wallPass(K, v, rho);
+        if (!rheology_->isNewtonian())
+        {
+            shearRatePass(K, v, rho);
+        }
+        forcePass(K, v, rho);
+    }
+    else
+    {
+        const Kernel<3> K(h_);
+        wallPass(K, v, rho);
+        if (!rheology_->isNewtonian())
+        {
+            shearRatePass(K, v, rho);
+        }
+        forcePass(K, v, rho);
+    }
+}
+
+
+template<class Kernel>
+void Foam::slurry::particleModels::sph::wallPass
+(
+    const Kernel& K,
+    const vec3* v,
+    const scalar* rhoF
+)
+{
+    const std::size_t nF = set_.size();
+    const std::size_t nW = wx_.size();
+    const domainBox& box = context_.domain;
+    const vec3 g = context_.gravity;
+
+    // Fluid pressure from the densities being evaluated
+    double* P = set_.get<double>("pressure").begin();
+    #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
+    for (std::size_t i = 0; i < nF; ++i)
+    {
+        P[i] = eos_.pressure(rhoF[i]);
+    }
+
+    #pragma omp parallel for schedule(static) if(nW >= parallelThreshold)
+    for (std::size_t w = 0; w < nW; ++w)
+    {
+        const std::size_t i = nF + w;
+        double sumW = 0, sumP = 0;
+        vec3 sumV = vec3::Zero();
+        vec3 sumRhoR = vec3::Zero();
+        for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
+        {
+            const std::size_t b = list_[k];
+            if (b >= nF)
+            {
+                continue;
+            }
+            const vec3 d = box.separation(allX_[i], allX_[b]);
+            const double W = K.W(d.norm());
+            sumW += W;
+            sumP += P[b]*W;
+            sumV += v[b]*W;
+            sumRhoR += rhoF[b]*W*d;
+        }
+        if (sumW > 0)
+        {
+            wP_[w] = (sumP + (g - wa_[w]).dot(sumRhoR))/sumW;
+            wvGhost_[w] = 2*wv_[w] - sumV/sumW;
+        }
+        else
+        {
+            wP_[w] = eos_.pBackground;
+            wvGhost_[w] = wv_[w];
+        }
+        wRho_[w] = eos_.density(wP_[w]);
+    }
+}
+
+
+template<class Kernel>
+void Foam::slurry::particleModels::sph::shearRatePass
+(
+    const Kernel& K,
+    const vec3* v,
+    const scalar* rho
+)
+{
+    const std::size_t nF = set_.size();
+    const domainBox& box = context_.domain;
+    const double* m = set_.get<double>("mass").begin();
+    double* gammaDot = set_.get<double>("shearRate").begin();
+    const bool correct = gradientCorrection_;
+    const int dim = dim_;
+
+    #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
+    for (std::size_t a = 0; a < nF; ++a)
+    {
+        Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+        Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+        for (std::size_t k = list_.begin(a); k < list_.end(a); ++k)
+        {
+            const std::size_t b = list_[k];
+            const vec3 d = box.separation(allX_[a], allX_[b]);
+            const double F = K.F(d.norm());
+            const vec3 gradW = F*d;
+            double Vb;
+            vec3 vb;
+            if (b < nF)
+            {
+                Vb = m[b]/rho[b];
+                vb = v[b];
+            }
+            else
+            {
+                const std::size_t w = b - nF;
+                Vb = wMass_[w]/wRho_[w];
+                vb = wvGhost_[w];
+            }
+            G.noalias() += Vb*(vb - v[a])*gradW.transpose();
+            if (correct)
+            {
+                M.noalias() -= Vb*d*gradW.transpose();
+            }
+        }
+        if (correct)
+        {
+            if (dim == 2)
+            {
+                const Eigen::Matrix2d M2 = M.topLeftCorner<2, 2>();
+                if (std::abs(M2.determinant()) > 1e-6)
+                {
+                    G.topLeftCorner<2, 2>() =
+                        G.topLeftCorner<2, 2>()*M2.inverse();
+                }
+            }
+            else if (std::abs(M.determinant()) > 1e-6)
+            {
+                G = G*M.inverse();
+            }
+        }
+        const Eigen::Matrix3d D = 0.5*(G + G.transpose());
+        gammaDot[a] = std::sqrt(2*D.cwiseProduct(D).sum());
+    }
+
+    rheology_->correct(gammaDot, set_.get<double>("viscosity").begin(), nF);
+}
+
+
+template<class Kernel>
+void Foam::slurry::particleModels::sph::forcePass
+(
+    const Kernel& K,
+    const vec3* v,
+    const scalar* rho
+)
+{
+    const std::size_t nF = set_.size();
+    const domainBox& box = context_.domain;
+    const vec3 g = context_.gravity;
+    const double* m = set_.get<double>("mass").begin();
+    const double* P = set_.get<double>("pressure").begin();
+    const double* mu = set_.get<double>("viscosity").begin();
+    vec3* acc = set_.get<vec3>("acceleration").begin();
+    double* drho = set_.get<double>("densityRate").begin();
+
+    const double eta2 = 0.01*h_*h_;
+    const double xi = xi_;
+    const bool morris = (viscous_ == viscousForm::morris);
+    const double diffusion = 2*delta_*h_*eos_.c0;
+    const label nWalls = walls_.size();
+
+    std::vector<vec3> centres(nWalls);
+    for (label w = 0; w < nWalls; ++w)
+    {
+        centres[w] = walls_[w].torqueCentre();
+    }
+    std::vector<wallLoad> total(nWalls);
+
+    #pragma omp parallel if(nF >= parallelThreshold)
+    {
+        std::vector<wallLoad> local(nWalls);
+
+        #pragma omp for schedule(static)
+        for (std::size_t a = 0; a < nF; ++a)
+        {
+            const double rhoA = rho[a];
+            const double pA = P[a]/(rhoA*rhoA);
+            const double muA = mu[a];
+            const vec3& vA = v[a];
+            vec3 accA = g;
+            double drhoA = 0;
+
+            for (std::size_t k = list_.begin(a); k < list_.end(a); ++k)
+            {
+                const std::size_t b = list_[k];
+                const vec3 d = box.separation(allX_[a], allX_[b]);
+                const double r2 = d.squaredNorm();
+                const double F = K.F(std::sqrt(r2));
+                const vec3 gradW = F*d;
+
+                const bool isWall = (b >= nF);
+                const std::size_t w = b - nF;
+                const double mB = isWall ? wMass_[w] : m[b];
+                const double rhoB = isWall ? wRho_[w] : rho[b];
+                const double pB = (isWall ? wP_[w] : P[b])/(rhoB*rhoB);
+                const double muB = isWall ? muA : mu[b];
+                const vec3& vCont = isWall ? wv_[w] : v[b];
+                const vec3& vVisc = isWall ? wvGhost_[w] : v[b];
+
+                drhoA += mB*(vA - vCont).dot(gradW);
+                if (diffusion > 0 && !isWall)
+                {
+                    drhoA -=
+                        diffusion*(mB/rhoB)*(rhoB - rhoA)*F*r2/(r2 + eta2);
+                }
+
+                const vec3 aP = -mB*(pA + pB)*gradW;
+                vec3 aV;
+                const vec3 vAB = vA - vVisc;
+                if (morris)
+                {
+                    aV = (mB*(muA + muB)/(rhoA*rhoB)*F*r2/(r2 + eta2))*vAB;
+                }
+                else
+                {
+                    const double muHarm =
+                        (muA + muB > 0) ? 4*muA*muB/(muA + muB) : 0;
+                    aV =
+                        (mB*xi*muHarm/(rhoA*rhoB)*vAB.dot(d)/(r2 + eta2))
+                       *gradW;
+                }
+                accA += aP + aV;
+
+                if (isWall)
+                {
+                    // Force of the fluid particle on the wall particle
+                    wallLoad& L = local[wWall_[w]];
+                    const vec3 fP = -m[a]*aP;
+                    const vec3 fV = -m[a]*aV;
+                    const vec3 arm = allX_[b] - centres[wWall_[w]];
+                    L.forcePressure += fP;
+                    L.forceViscous += fV;
+                    L.torquePressure += arm.cross(fP);
+                    L.torqueViscous += arm.cross(fV);
+                }
+            }
+
+            acc[a] = accA;
+            drho[a] = drhoA;
+        }
+
+        #pragma omp critical
+        for (label w = 0; w < nWalls; ++w)
+        {
+            total[w] += local[w];
+        }
+    }
+    loads_ = total;
+}
+
+
+// ************************************************************************* //
