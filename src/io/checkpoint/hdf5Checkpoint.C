@@ -271,7 +271,8 @@ Foam::slurry::hdf5Checkpoint::runState Foam::slurry::hdf5Checkpoint::read
 (
     const fileName& file,
     const std::vector<particleSet*>& sets,
-    std::vector<setReport>& reports
+    std::vector<setReport>& reports,
+    const std::vector<bool>& optional
 )
 {
     quietHdf5 quiet;
@@ -349,6 +350,12 @@ Foam::slurry::hdf5Checkpoint::runState Foam::slurry::hdf5Checkpoint::read
 
         if (H5Lexists(f, setName.c_str(), H5P_DEFAULT) <= 0)
         {
+            if (s < optional.size() && optional[s])
+            {
+                set.resize(0);
+                reports[s].absent = true;
+                continue;
+            }
             fail(file, "has no particle set '" + setName + "'");
         }
         handle g(H5Gopen2(f, setName.c_str(), H5P_DEFAULT), H5Gclose);

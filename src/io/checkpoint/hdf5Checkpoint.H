@@ -72,6 +72,9 @@ public:
         //- Fields of the set that the file did not hold (left at their
         //  initial values)
         std::vector<std::string> missing;
+
+        //- An optional set absent from the file
+        bool absent = false;
     };
 
 
@@ -87,12 +90,15 @@ public:
 
         //- Read the run state and fill the sets found by name.  Fields in
         //  the file that a set lacks are registered; fields a set has that
-        //  the file lacks are reported.  Fatal error on any I/O problem.
+        //  the file lacks are reported.  A set flagged optional that the
+        //  file lacks is emptied (reported as missing entirely).  Fatal
+        //  error on any I/O problem.
         static runState read
         (
             const fileName& file,
             const std::vector<particleSet*>& sets,
-            std::vector<setReport>& reports
+            std::vector<setReport>& reports,
+            const std::vector<bool>& optional = std::vector<bool>()
         );
 
         //- Names of the sets stored in a file

@@ -140,15 +140,36 @@ void Foam::slurry::sphDemSolver::loadState()
     }
 
     std::vector<particleSet*> sets;
+    std::vector<bool> optional;
     for (auto& s : sets_)
     {
         sets.push_back(s.get());
+        optional.push_back(false);
+    }
+    for (particleModel& m : models_)
+    {
+        for (particleSet* s : m.stateSets())
+        {
+            sets.push_back(s);
+            optional.push_back(true);
+        }
     }
     std::vector<hdf5Checkpoint::setReport> reports;
     const hdf5Checkpoint::runState state =
-        hdf5Checkpoint::read(startFile_, sets, reports);
+        hdf5Checkpoint::read(startFile_, sets, reports, optional);
 
     const bool freshStart = (state.timeIndex == 0);
+    for (std::size_t s = sets_.size(); s < sets.size(); ++s)
+    {
+        if (reports[s].absent && !freshStart)
+        {
+            FatalErrorInFunction
+                << "Checkpoint " << startFile_ << " (step "
+                << state.timeIndex << ") has no model state '"
+                << sets[s]->name().c_str() << "': it was written by another"
+                << " set-up" << nl << exit(FatalError);
+        }
+    }
     for (std::size_t s = 0; s < sets_.size(); ++s)
     {
         for (const std::string& field : reports[s].missing)
@@ -626,6 +647,24 @@ void Foam::slurry::sphDemSolver::evolve()
     {
         lastGood_[s] = *sets_[s];
     }
+    {
+        std::size_t k = sets_.size();
+        for (particleModel& m : models_)
+        {
+            for (const particleSet* s : m.stateSets())
+            {
+                if (k < lastGood_.size())
+                {
+                    lastGood_[k] = *s;
+                }
+                else
+                {
+                    lastGood_.push_back(*s);
+                }
+                ++k;
+            }
+        }
+    }
     lastGoodState_ = currentState();
     backupSeconds_ += secondsSince(t0);
 
@@ -682,6 +721,13 @@ void Foam::slurry::sphDemSolver::write()
     for (const auto& s : sets_)
     {
         sets.push_back(s.get());
+    }
+    for (particleModel& m : models_)
+    {
+        for (const particleSet* s : m.stateSets())
+        {
+            sets.push_back(s);
+        }
     }
     writeCheckpoint
     (

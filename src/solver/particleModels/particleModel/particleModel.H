@@ -151,6 +151,13 @@ public:
         //- Describe a model-specific instability (empty: none)
         virtual std::string check() const { return std::string(); }
 
+        //- Internal state of the model held in particleSet form (e.g. DEM
+        //  contact histories: one 'particle' per contact), saved in the
+        //  checkpoint beside the particle sets and restored before
+        //  start().  Names must be unique: prefix them with the set name.
+        //  Absent from the checkpoint of a fresh start: left empty.
+        virtual std::vector<particleSet*> stateSets() { return {}; }
+
         //- Named scalars that a restart must restore (step counters ...)
         virtual void saveState(std::map<std::string, double>&) const {}
         virtual void restoreState(const std::map<std::string, double>&) {}
