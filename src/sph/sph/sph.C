@@ -64,7 +64,7 @@ void Foam::slurry::particleModels::sph::readSettings()
             "speedOfSound", "referenceVelocity", "backgroundPressure",
             "viscousTerm", "shearRateCorrection", "densityDiffusion",
             "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
-            "walls"
+            "walls", "viscousCalibration", "wallVelocity"
         }
     );
 
@@ -98,7 +98,36 @@ void Foam::slurry::particleModels::sph::readSettings()
 
     const word v = input::readChoice(d, "viscousTerm", {"monaghanCleary", "morris"});
     viscous_ = (v == "morris") ? viscousForm::morris : viscousForm::monaghanCleary;
-    xi_ = dim_ + 2;
+    latticeCalibration_ =
+        (
+            d.found("viscousCalibration")
+          ? input::readChoice(d, "viscousCalibration", {"lattice", "continuum"})
+          : word("lattice")
+        ) == "lattice";
+    morrisWallVelocity_ =
+        (
+            d.found("wallVelocity")
+          ? input::readChoice(d, "wallVelocity", {"morris", "adami"})
+          : word("morris")
+        ) == "morris";
+    // Morris et al. (1997) capped beta at 1.5; fluid particles stay about
+    // dx/2 from a wall, where beta = 1 + d_w/d_a is at most 1 + 2 nLayers:
+    // the cap of 1.5 left a slip of 4 % of u_max in the Poiseuille test,
+    // a cap of 8 keeps the linear extrapolation exact for the inner layers
+    betaMax_ = 8;
+
+    // Prefactor of the viscous sum: exact for a shear flow on the lattice
+    // of the fill, or the continuum value (d + 2 for monaghanCleary, 1
+    // for morris)
+    if (latticeCalibration_)
+    {
+        const std::pair<scalar, scalar> r = latticeShearResponse();
+        xi_ = 1/(viscous_ == viscousForm::morris ? r.second : r.first);
+    }
+    else
+    {
+        xi_ = (viscous_ == viscousForm::morris) ? 1 : dim_ + 2;
+    }
 
     gradientCorrection_ = d.getOrDefault<Switch>("shearRateCorrection", false);
     delta_ = input::readInRangeOrDefault
@@ -183,6 +212,11 @@ void Foam::slurry::particleModels::sph::makeWalls()
     }
 
     const std::size_t nW = wx0_.size();
+    wDist_.resize(nW);
+    for (std::size_t k = 0; k < nW; ++k)
+    {
+        wDist_[k] = -walls_[wWall_[k]].signedDistance0(wx0_[k]);
+    }
     wx_ = wx0_;
     wv_.assign(nW, vec3::Zero());
     wa_.assign(nW, vec3::Zero());
@@ -226,6 +260,25 @@ void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
 }
 
 
+void Foam::slurry::particleModels::sph::wallDistances(const scalar t)
+{
+    const std::size_t n = set_.size();
+    const vec3* x = set_.position();
+    fluidWallDist_.resize(walls_.size()*n);
+    forAll(walls_, w)
+    {
+        const wallMotion::pose p = walls_[w].motion().at(t);
+        const wall& W = walls_[w];
+        scalar* dist = fluidWallDist_.data() + w*n;
+        #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            dist[i] = W.signedDistance(x[i], p);
+        }
+    }
+}
+
+
 void Foam::slurry::particleModels::sph::search(const vec3* x)
 {
     const std::size_t nF = set_.size();
@@ -246,6 +299,10 @@ void Foam::slurry::particleModels::sph::computeDerivatives
 )
 {
     placeWalls(t);
+    if (morrisWallVelocity_)
+    {
+        wallDistances(t);
+    }
     search(set_.position());
 
     evaluate(v, rho);
@@ -605,7 +662,12 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << "    backgroundPressure  " << eos_.pBackground << nl
         << "    viscousTerm         "
         << (viscous_ == viscousForm::morris ? "morris" : "monaghanCleary")
-        << (viscous_ == viscousForm::morris ? "" : " (xi = d + 2)") << nl
+        << ", prefactor " << xi_
+        << (latticeCalibration_ ? " (lattice calibration" : " (continuum")
+        << (viscous_ == viscousForm::morris ? ")" : "; continuum xi = d + 2)")
+        << nl
+        << "    wallVelocity        "
+        << (morrisWallVelocity_ ? "morris (beta max 8)" : "adami") << nl
         << "    shearRateCorrection " << Switch(gradientCorrection_) << nl
         << "    densityDiffusion    " << delta_ << nl
         << "    maxDensityVariation " << maxDensityVariation_ << nl

@@ -46,9 +46,21 @@ Description
     behind each wall of the 'walls' dictionary (plane, cylinder; see wall),
     moving with the wall.  Their pressure is extrapolated from the fluid,
     \f$ P_w = [\sum_f P_f W_{wf} + (g - a_w)\cdot\sum_f \rho_f r_{wf}
-    W_{wf}] / \sum_f W_{wf} \f$, their density follows from the EOS, and for
-    no-slip their velocity in the viscous term is \f$ 2 v_w - \hat v_f \f$
-    (Shepard average of the fluid velocity).  The force and torque of the
+    W_{wf}] / \sum_f W_{wf} \f$, and their density follows from the EOS.
+    No-slip, in the viscous term and the shear rate, by 'wallVelocity':
+      - morris (default; Morris, Fox & Zhu 1997): pairwise linear
+        extrapolation, \f$ v_{ab} = \beta (v_a - v_w) \f$,
+        \f$ \beta = \min(\beta_{max}, 1 + d_w/d_a) \f$ with d the
+        distances to the wall, \f$ \beta_{max} = 8 \f$ (Morris's 1.5
+        leaves a slip of 4 % of u_max in the Poiseuille test);
+      - adami: \f$ 2 v_w - \hat v_f \f$ (Shepard average of the fluid).
+
+    Viscous prefactor ('viscousCalibration'): 'continuum' uses xi = d + 2
+    (monaghanCleary) and 1 (morris); 'lattice' (default) scales each so
+    that a shear flow on the fill's lattice gets the exact stress: at
+    h = 1.3 dx the continuum sums are 20 % (monaghanCleary, 2D) and 4 %
+    (morris) low, and the lattice xi of monaghanCleary in 2D, 4.99, is
+    Cleary's (1998) empirical 4.963.  The force and torque of the
     fluid on every wall (pressure and viscous parts) are written to
     postProcessing/wallLoads/<startTime>/wallLoads.dat; in 2D per unit
     depth.
@@ -79,6 +91,8 @@ Usage
         // referenceVelocity 0.1;           // c0 = 10 V (paper eq 18)
         backgroundPressure  0;              // optional [Pa]
         viscousTerm         monaghanCleary; // monaghanCleary | morris
+        viscousCalibration  lattice;        // optional: lattice | continuum
+        wallVelocity        morris;         // optional: morris | adami
         shearRateCorrection false;          // optional kernel-gradient correction
         densityDiffusion    0;              // optional delta (0.1 typical)
         maxDensityVariation 0.3;            // optional failure threshold
@@ -163,7 +177,16 @@ private:
         scalar h_;
         taitEquation eos_;
         viscousForm viscous_;
+
+        //- Prefactor of the viscous sum: xi of monaghanCleary, or the
+        //  factor of morris (1 in the continuum limit)
         scalar xi_;
+        bool latticeCalibration_;
+
+        //- No-slip velocity of dummies: Morris pairwise extrapolation or
+        //  Adami's Shepard average
+        bool morrisWallVelocity_;
+        scalar betaMax_;
         bool gradientCorrection_;
         scalar delta_;
         scalar maxDensityVariation_;
@@ -188,6 +211,10 @@ private:
         std::vector<scalar> wRho_;
         std::vector<scalar> wMass_;
         std::vector<int> wWall_;       //- index of the wall
+        std::vector<scalar> wDist_;    //- distance behind the wall (> 0)
+
+        //- Distance of every fluid particle to every wall [w*nF + a]
+        std::vector<scalar> fluidWallDist_;
 
 
     // Neighbour search over fluid and dummies
@@ -233,6 +260,15 @@ private:
         //- The sweeps for the selected kernel (sphSweeps.C)
         void evaluate(const vec3* v, const scalar* rho);
 
+        //- Lattice sums of the viscous operators for a pure shear field,
+        //  relative to the exact Laplacian (1 in the continuum limit):
+        //  first monaghanCleary with xi = 1, then morris
+        std::pair<scalar, scalar> latticeShearResponse() const;
+
+        template<template<int> class Kernel, int Dim>
+        std::pair<scalar, scalar> latticeShearResponse() const;
+
+        void wallDistances(const scalar t);
         template<class Kernel>
         void wallPass(const Kernel& K, const vec3* v, const scalar* rho);
 

@@ -40,6 +40,63 @@ void Foam::slurry::particleModels::sph::evaluate
 }
 
 
+std::pair<Foam::scalar, Foam::scalar>
+Foam::slurry::particleModels::sph::latticeShearResponse() const
+{
+    switch (kernel_)
+    {
+        case kernels::kernelType::wendlandC4:
+            return dim_ == 2
+              ? latticeShearResponse<kernels::wendlandC4, 2>()
+              : latticeShearResponse<kernels::wendlandC4, 3>();
+        case kernels::kernelType::cubicSpline:
+            return dim_ == 2
+              ? latticeShearResponse<kernels::cubicSpline, 2>()
+              : latticeShearResponse<kernels::cubicSpline, 3>();
+        default:
+            return dim_ == 2
+              ? latticeShearResponse<kernels::wendlandC2, 2>()
+              : latticeShearResponse<kernels::wendlandC2, 3>();
+    }
+}
+
+
+template<template<int> class Kernel, int Dim>
+std::pair<Foam::scalar, Foam::scalar>
+Foam::slurry::particleModels::sph::latticeShearResponse() const
+{
+    // Particle a at the origin of a full lattice, velocity v = (y^2, 0, 0):
+    // the exact Laplacian is (2, 0, 0)
+    const Kernel<Dim> K(h_);
+    const scalar eta2 = 0.01*h_*h_;
+    const scalar V = std::pow(dx_, Dim);
+    const label n = label(std::ceil(2*h_/dx_)) + 1;
+    const label nz = (Dim == 3) ? n : 0;
+    scalar cleary = 0, morris = 0;
+    for (label i = -n; i <= n; ++i)
+    {
+        for (label j = -n; j <= n; ++j)
+        {
+            for (label k = -nz; k <= nz; ++k)
+            {
+                const vec3 xb(i*dx_, j*dx_, k*dx_);
+                const scalar r2 = xb.squaredNorm();
+                if (r2 == 0 || r2 >= 4*h_*h_)
+                {
+                    continue;
+                }
+                const vec3 d = -xb;                      // x_a - x_b
+                const scalar F = K.F(std::sqrt(r2));
+                const vec3 vab(-xb[1]*xb[1], 0, 0);      // v_a - v_b
+                cleary += 2*V*vab.dot(d)/(r2 + eta2)*F*d[0];
+                morris += 2*V*F*r2/(r2 + eta2)*vab[0];
+            }
+        }
+    }
+    return {cleary/2, morris/2};
+}
+
+
 template<template<int> class Kernel>
 void Foam::slurry::particleModels::sph::dispatch
 (
@@ -140,6 +197,7 @@ void Foam::slurry::particleModels::sph::shearRatePass
     const double* m = set_.get<double>("mass").begin();
     double* gammaDot = set_.get<double>("shearRate").begin();
     const bool correct = gradientCorrection_;
+    const bool morrisWall = morrisWallVelocity_;
     const int dim = dim_;
 
     #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
@@ -164,7 +222,19 @@ void Foam::slurry::particleModels::sph::shearRatePass
             {
                 const std::size_t w = b - nF;
                 Vb = wMass_[w]/wRho_[w];
-                vb = wvGhost_[w];
+                if (morrisWall)
+                {
+                    const scalar da = std::max
+                    (
+                        fluidWallDist_[wWall_[w]*nF + a], 0.01*dx_
+                    );
+                    const scalar beta = std::min(betaMax_, 1 + wDist_[w]/da);
+                    vb = v[a] - beta*(v[a] - wv_[w]);
+                }
+                else
+                {
+                    vb = wvGhost_[w];
+                }
             }
             G.noalias() += Vb*(vb - v[a])*gradW.transpose();
             if (correct)
@@ -216,6 +286,7 @@ void Foam::slurry::particleModels::sph::forcePass
     const double eta2 = 0.01*h_*h_;
     const double xi = xi_;
     const bool morris = (viscous_ == viscousForm::morris);
+    const bool morrisWall = morrisWallVelocity_;
     const double diffusion = 2*delta_*h_*eos_.c0;
     const label nWalls = walls_.size();
 
@@ -255,7 +326,16 @@ void Foam::slurry::particleModels::sph::forcePass
                 const double pB = (isWall ? wP_[w] : P[b])/(rhoB*rhoB);
                 const double muB = isWall ? muA : mu[b];
                 const vec3& vCont = isWall ? wv_[w] : v[b];
-                const vec3& vVisc = isWall ? wvGhost_[w] : v[b];
+                vec3 vAB = vA - (isWall ? wvGhost_[w] : v[b]);
+                if (isWall && morrisWall)
+                {
+                    const scalar da = std::max
+                    (
+                        fluidWallDist_[wWall_[w]*nF + a], 0.01*dx_
+                    );
+                    const scalar beta = std::min(betaMax_, 1 + wDist_[w]/da);
+                    vAB = beta*(vA - wv_[w]);
+                }
 
                 drhoA += mB*(vA - vCont).dot(gradW);
                 if (diffusion > 0 && !isWall)
@@ -266,10 +346,9 @@ void Foam::slurry::particleModels::sph::forcePass
 
                 const vec3 aP = -mB*(pA + pB)*gradW;
                 vec3 aV;
-                const vec3 vAB = vA - vVisc;
                 if (morris)
                 {
-                    aV = (mB*(muA + muB)/(rhoA*rhoB)*F*r2/(r2 + eta2))*vAB;
+                    aV = (xi*mB*(muA + muB)/(rhoA*rhoB)*F*r2/(r2 + eta2))*vAB;
                 }
                 else
                 {
