@@ -11,7 +11,10 @@ Foam::slurry::wallMotion::wallMotion()
 :
     moving_(false),
     origin_(vec3::Zero()),
-    axis_(vec3::UnitZ())
+    axis_(vec3::UnitZ()),
+    interval_(1e-4),
+    angleAt_(1, 0),
+    shiftAt_(1, vec3::Zero())
 {}
 
 
@@ -24,8 +27,15 @@ Foam::slurry::wallMotion::wallMotion(const dictionary& wallDict)
     {
         return;
     }
-    input::checkEntries(*d, {"origin", "axis", "omega", "velocity"});
+    input::checkEntries
+    (
+        *d, {"origin", "axis", "omega", "velocity", "integrationInterval"}
+    );
     moving_ = true;
+    interval_ = input::readPositiveOrDefault
+    (
+        *d, "integrationInterval", 1e-4, "quadrature interval [s]"
+    );
 
     const vector o = input::readVector(*d, "origin", "rotation origin [m]");
     origin_ = vec3(o.x(), o.y(), o.z());
@@ -58,6 +68,78 @@ Foam::slurry::wallMotion::wallMotion(const dictionary& wallDict)
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+namespace
+{
+    // 3-point Gauss-Legendre on [-1, 1]
+    const double glX[3] = {-0.7745966692414834, 0, 0.7745966692414834};
+    const double glW[3] = {5.0/9.0, 8.0/9.0, 5.0/9.0};
+}
+
+
+Foam::scalar Foam::slurry::wallMotion::integrateOmega
+(
+    const scalar t0,
+    const scalar t1
+) const
+{
+    if (!omega_ || t1 <= t0)
+    {
+        return 0;
+    }
+    const scalar c = 0.5*(t0 + t1), r = 0.5*(t1 - t0);
+    scalar sum = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        sum += glW[k]*omega_->value(c + r*glX[k]);
+    }
+    return r*sum;
+}
+
+
+Foam::slurry::vec3 Foam::slurry::wallMotion::integrateVelocity
+(
+    const scalar t0,
+    const scalar t1
+) const
+{
+    if (!velocity_ || t1 <= t0)
+    {
+        return vec3::Zero();
+    }
+    const scalar c = 0.5*(t0 + t1), r = 0.5*(t1 - t0);
+    vec3 sum = vec3::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+        const vector U = velocity_->value(c + r*glX[k]);
+        sum += glW[k]*vec3(U.x(), U.y(), U.z());
+    }
+    return r*sum;
+}
+
+
+void Foam::slurry::wallMotion::integrals
+(
+    const scalar t,
+    scalar& angle,
+    vec3& shift
+) const
+{
+    const scalar tt = max(t, scalar(0));
+    const std::size_t k = std::size_t(std::floor(tt/interval_));
+    while (angleAt_.size() <= k)
+    {
+        const std::size_t j = angleAt_.size() - 1;
+        const scalar a = j*interval_, b = (j + 1)*interval_;
+        angleAt_.push_back(angleAt_[j] + integrateOmega(a, b));
+        shiftAt_.push_back(shiftAt_[j] + integrateVelocity(a, b));
+    }
+    angle = angleAt_[k] + integrateOmega(k*interval_, tt);
+    shift = shiftAt_[k] + integrateVelocity(k*interval_, tt);
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::scalar Foam::slurry::wallMotion::omega(const scalar t) const
@@ -82,18 +164,20 @@ Foam::slurry::wallMotion::pose Foam::slurry::wallMotion::at
     const scalar eps = 1e-7*max(scalar(1), t);
     const scalar t0 = max(scalar(0), t - eps);
     const scalar t1 = t + eps;
+    scalar angle = 0;
+    vec3 shift = vec3::Zero();
+    integrals(t, angle, shift);
+
     if (omega_)
     {
-        const scalar angle = omega_->integrate(0, t);
         p.rotation = Eigen::AngleAxisd(angle, axis_).toRotationMatrix();
         p.omega = omega_->value(t)*axis_;
         p.alpha = (omega_->value(t1) - omega_->value(t0))/(t1 - t0)*axis_;
     }
     if (velocity_)
     {
-        const vector s = velocity_->integrate(0, t);
         const vector U = velocity_->value(t);
-        p.shift = vec3(s.x(), s.y(), s.z());
+        p.shift = shift;
         p.velocity = vec3(U.x(), U.y(), U.z());
         const vector dU = (velocity_->value(t1) - velocity_->value(t0))/(t1 - t0);
         p.acceleration = vec3(dU.x(), dU.y(), dU.z());

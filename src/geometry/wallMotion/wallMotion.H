@@ -16,11 +16,17 @@ Description
             axis        (0 0 1);
             omega       table ((0 0) (0.1 10) (1 10));   // [rad/s]
             velocity    constant (0 0 0);                // [m/s], optional
+            integrationInterval 1e-4;                    // [s], optional
         }
     \endverbatim
-    The rotation angle and the displacement are the exact integrals of the
-    Function1s (Function1::integrate), so positions do not drift with the
-    time step.  A wall without a motion entry is fixed.
+    The rotation angle and the displacement are integrals of the
+    Function1s over time, computed by Gauss-Legendre quadrature on fixed
+    intervals of 'integrationInterval' (default 1e-4 s; exact for tables
+    whose points fall on multiples of it), so positions do not drift with
+    the time step and do not depend on the step history.
+    (OpenFOAM v1912's Table::integrate fails outside the table and at its
+    first point, hence the own quadrature.)  A wall without a motion entry
+    is fixed.
 
 SourceFiles
     wallMotion.C
@@ -54,6 +60,27 @@ class wallMotion
         vec3 axis_;
         autoPtr<Function1<scalar>> omega_;
         autoPtr<Function1<vector>> velocity_;
+
+        //- Length of the intervals of the angle/displacement quadrature
+        scalar interval_;
+
+        //- Cumulative integrals at multiples of interval_ (grown lazily)
+        mutable std::vector<scalar> angleAt_;
+        mutable std::vector<vec3> shiftAt_;
+
+
+    // Private member functions
+
+        //- Integrals of omega and velocity over [t0, t1] (3-point
+        //  Gauss-Legendre: exact for polynomials of degree 5, so for the
+        //  pieces of a table between its points)
+        scalar integrateOmega(const scalar t0, const scalar t1) const;
+        vec3 integrateVelocity(const scalar t0, const scalar t1) const;
+
+        //- Rotation angle and displacement at t: cached sums over whole
+        //  intervals plus the last partial one, a function of t alone (so
+        //  restarts reproduce it bit for bit)
+        void integrals(const scalar t, scalar& angle, vec3& shift) const;
 
 
 public:

@@ -96,14 +96,19 @@ void Foam::slurry::particleModels::sph::readSettings()
       ? input::readPositive(d, "speedOfSound", "speed of sound [m/s]")
       : 10*input::readPositive(d, "referenceVelocity", "reference velocity [m/s]");
 
-    const word v = input::readChoice(d, "viscousTerm", {"monaghanCleary", "morris"});
-    viscous_ = (v == "morris") ? viscousForm::morris : viscousForm::monaghanCleary;
-    latticeCalibration_ =
+    const word v = input::readChoice
+    (
+        d, "viscousTerm", {"monaghanCleary", "morris"}
+    );
+    viscous_ =
+        (v == "morris") ? viscousForm::morris : viscousForm::monaghanCleary;
+    calibration_ =
+        d.found("viscousCalibration")
+      ? input::readChoice
         (
-            d.found("viscousCalibration")
-          ? input::readChoice(d, "viscousCalibration", {"lattice", "continuum"})
-          : word("lattice")
-        ) == "lattice";
+            d, "viscousCalibration", {"continuum", "squareLattice", "none"}
+        )
+      : word("continuum");
     morrisWallVelocity_ =
         (
             d.found("wallVelocity")
@@ -119,14 +124,15 @@ void Foam::slurry::particleModels::sph::readSettings()
     // Prefactor of the viscous sum: exact for a shear flow on the lattice
     // of the fill, or the continuum value (d + 2 for monaghanCleary, 1
     // for morris)
-    if (latticeCalibration_)
+    xi_ = (viscous_ == viscousForm::morris) ? 1 : dim_ + 2;
+    if (calibration_ == "continuum")
+    {
+        xi_ /= etaResponse();
+    }
+    else if (calibration_ == "squareLattice")
     {
         const std::pair<scalar, scalar> r = latticeShearResponse();
         xi_ = 1/(viscous_ == viscousForm::morris ? r.second : r.first);
-    }
-    else
-    {
-        xi_ = (viscous_ == viscousForm::morris) ? 1 : dim_ + 2;
     }
 
     gradientCorrection_ = d.getOrDefault<Switch>("shearRateCorrection", false);
@@ -156,7 +162,7 @@ void Foam::slurry::particleModels::sph::readSettings()
         );
     }
 
-    wallLayers_ = label(std::ceil(2*h_/dx_));
+    wallLayers_ = wall::layersFor(2*h_, dx_);
     if (d.found("wallLayers"))
     {
         wallLayers_ = input::readLabelAtLeast(d, "wallLayers", 1, "wall layers");
@@ -234,14 +240,16 @@ void Foam::slurry::particleModels::sph::makeWalls()
 
 void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
 {
+    poses_.resize(walls_.size());
     forAll(walls_, w)
     {
         const wallMotion& m = walls_[w].motion();
+        poses_[w] = m.at(t);
         if (!m.moving())
         {
             continue;
         }
-        const wallMotion::pose p = m.at(t);
+        const wallMotion::pose& p = poses_[w];
         const vec3 o0 = m.origin();
         const std::size_t n = wx0_.size();
         #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
@@ -498,7 +506,7 @@ Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
         // The monaghanCleary sum acts as nu [lap v + 2 grad div v]: its
         // compressive modes diffuse at 3 nu, so its step is 3 times shorter
         const scalar modeFactor =
-            (viscous_ == viscousForm::monaghanCleary) ? 3 : 1;
+            (viscous_ == viscousForm::morris) ? 1 : 3;
         dt = min(dt, viscousNumber_*eos_.rho0*h_*h_/(modeFactor*muMax));
     }
     if (a2 > 0)
@@ -663,8 +671,7 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << "    viscousTerm         "
         << (viscous_ == viscousForm::morris ? "morris" : "monaghanCleary")
         << ", prefactor " << xi_
-        << (latticeCalibration_ ? " (lattice calibration" : " (continuum")
-        << (viscous_ == viscousForm::morris ? ")" : "; continuum xi = d + 2)")
+        << " (calibration " << calibration_ << ")"
         << nl
         << "    wallVelocity        "
         << (morrisWallVelocity_ ? "morris (beta max 8)" : "adami") << nl

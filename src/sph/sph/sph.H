@@ -55,15 +55,17 @@ Description
         leaves a slip of 4 % of u_max in the Poiseuille test);
       - adami: \f$ 2 v_w - \hat v_f \f$ (Shepard average of the fluid).
 
-    Viscous prefactor ('viscousCalibration'): 'continuum' uses xi = d + 2
-    (monaghanCleary) and 1 (morris); 'lattice' (default) scales each so
-    that a shear flow on the fill's lattice gets the exact stress: at
-    h = 1.3 dx the continuum sums are 20 % (monaghanCleary, 2D) and 4 %
-    (morris) low, and the lattice xi of monaghanCleary in 2D, 4.99, is
-    Cleary's (1998) empirical 4.963.  The force and torque of the
-    fluid on every wall (pressure and viscous parts) are written to
-    postProcessing/wallLoads/<startTime>/wallLoads.dat; in 2D per unit
-    depth.
+    Viscous prefactor ('viscousCalibration'):
+      - continuum (default): xi = (d + 2)/c (monaghanCleary), 1/c (morris)
+        with c = int F r^(d+3)/(r^2+eta^2) dr / int F r^(d+1) dr, which
+        removes the bias of the eta^2 term (c = 0.984 for wendlandC2,
+        h = 1.3 dx, 2D): exact for an isotropic (disordered or hexagonal)
+        particle arrangement;
+      - squareLattice: exact for a shear flow along the axes of a square
+        lattice (monaghanCleary is anisotropic there: its response is 0.80
+        along the axes and 1.04 at 30 degrees at h = 1.3 dx in 2D; morris
+        is isotropic, 0.963);
+      - none: xi = d + 2 and 1.
 
     Time integration: kick-drift-kick leapfrog, one force evaluation per
     step, accelerations and density rates kept in the checkpoint so that
@@ -91,7 +93,7 @@ Usage
         // referenceVelocity 0.1;           // c0 = 10 V (paper eq 18)
         backgroundPressure  0;              // optional [Pa]
         viscousTerm         monaghanCleary; // monaghanCleary | morris
-        viscousCalibration  lattice;        // optional: lattice | continuum
+        viscousCalibration  continuum;      // optional: continuum | squareLattice | none
         wallVelocity        morris;         // optional: morris | adami
         shearRateCorrection false;          // optional kernel-gradient correction
         densityDiffusion    0;              // optional delta (0.1 typical)
@@ -124,6 +126,7 @@ SourceFiles
 #include "OFstream.H"
 #include "PtrList.H"
 
+#include <Eigen/Dense>
 #include <memory>
 
 namespace Foam
@@ -181,7 +184,7 @@ private:
         //- Prefactor of the viscous sum: xi of monaghanCleary, or the
         //  factor of morris (1 in the continuum limit)
         scalar xi_;
-        bool latticeCalibration_;
+        word calibration_;
 
         //- No-slip velocity of dummies: Morris pairwise extrapolation or
         //  Adami's Shepard average
@@ -212,6 +215,10 @@ private:
         std::vector<scalar> wMass_;
         std::vector<int> wWall_;       //- index of the wall
         std::vector<scalar> wDist_;    //- distance behind the wall (> 0)
+
+        //- Rigid motion of each wall at the evaluation time (the no-slip
+        //  extrapolation works on the velocity relative to it)
+        std::vector<wallMotion::pose> poses_;
 
         //- Distance of every fluid particle to every wall [w*nF + a]
         std::vector<scalar> fluidWallDist_;
@@ -267,6 +274,12 @@ private:
 
         template<template<int> class Kernel, int Dim>
         std::pair<scalar, scalar> latticeShearResponse() const;
+
+        //- Isotropic response of the viscous sums, < 1 by the eta^2 term
+        scalar etaResponse() const;
+
+        template<template<int> class Kernel, int Dim>
+        scalar etaResponse() const;
 
         void wallDistances(const scalar t);
         template<class Kernel>

@@ -62,6 +62,49 @@ Foam::slurry::particleModels::sph::latticeShearResponse() const
 
 
 template<template<int> class Kernel, int Dim>
+Foam::scalar Foam::slurry::particleModels::sph::etaResponse() const
+{
+    // Isotropic (continuum) response of both viscous sums relative to the
+    // Laplacian: the radial moment with and without the eta^2 term,
+    // int F r^(d+3)/(r^2 + eta^2) dr / int F r^(d+1) dr (Simpson's rule)
+    const Kernel<Dim> K(h_);
+    const scalar eta2 = 0.01*h_*h_;
+    const label n = 4000;
+    const scalar dr = 2*h_/n;
+    scalar num = 0, den = 0;
+    for (label k = 0; k <= n; ++k)
+    {
+        const scalar r = k*dr;
+        const scalar w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+        const scalar Fr = K.F(r)*std::pow(r, Dim + 1);
+        den += w*Fr;
+        num += w*Fr*r*r/(r*r + eta2);
+    }
+    return num/den;
+}
+
+
+Foam::scalar Foam::slurry::particleModels::sph::etaResponse() const
+{
+    switch (kernel_)
+    {
+        case kernels::kernelType::wendlandC4:
+            return dim_ == 2
+              ? etaResponse<kernels::wendlandC4, 2>()
+              : etaResponse<kernels::wendlandC4, 3>();
+        case kernels::kernelType::cubicSpline:
+            return dim_ == 2
+              ? etaResponse<kernels::cubicSpline, 2>()
+              : etaResponse<kernels::cubicSpline, 3>();
+        default:
+            return dim_ == 2
+              ? etaResponse<kernels::wendlandC2, 2>()
+              : etaResponse<kernels::wendlandC2, 3>();
+    }
+}
+
+
+template<template<int> class Kernel, int Dim>
 std::pair<Foam::scalar, Foam::scalar>
 Foam::slurry::particleModels::sph::latticeShearResponse() const
 {
@@ -229,7 +272,8 @@ void Foam::slurry::particleModels::sph::shearRatePass
                         fluidWallDist_[wWall_[w]*nF + a], 0.01*dx_
                     );
                     const scalar beta = std::min(betaMax_, 1 + wDist_[w]/da);
-                    vb = v[a] - beta*(v[a] - wv_[w]);
+                    const vec3 vWa = poses_[wWall_[w]].velocityAt(allX_[a]);
+                    vb = v[a] - beta*(v[a] - vWa) - (vWa - wv_[w]);
                 }
                 else
                 {
@@ -329,12 +373,15 @@ void Foam::slurry::particleModels::sph::forcePass
                 vec3 vAB = vA - (isWall ? wvGhost_[w] : v[b]);
                 if (isWall && morrisWall)
                 {
+                    // Linear extrapolation of the velocity relative to the
+                    // wall's rigid motion, plus the rigid part itself
                     const scalar da = std::max
                     (
                         fluidWallDist_[wWall_[w]*nF + a], 0.01*dx_
                     );
                     const scalar beta = std::min(betaMax_, 1 + wDist_[w]/da);
-                    vAB = beta*(vA - wv_[w]);
+                    const vec3 vWa = poses_[wWall_[w]].velocityAt(allX_[a]);
+                    vAB = beta*(vA - vWa) + (vWa - wv_[w]);
                 }
 
                 drhoA += mB*(vA - vCont).dot(gradW);

@@ -11,9 +11,18 @@ Description
     Creates the initial particles of a case from system/fillDict and writes
     them as the start state <startTime>/particles.h5 that sphDemFoam reads.
 
-    Each particle set is filled region by region on a regular lattice of
-    the given spacing (cell-centred: the first layer sits half a spacing
-    inside the region; an axis of zero extent, as z in 2D, gets one layer).
+    Each particle set is filled region by region:
+      - box: a regular lattice of the given spacing (cell-centred: the
+        first layer sits half a spacing inside the region; an axis of zero
+        extent, as z in 2D, gets one layer); 'packing hexagonal' (2D) puts
+        rows about dx sqrt(3)/2 apart, alternate rows shifted by dx/2;
+      - annulus: rings about the z axis between innerRadius and
+        outerRadius (a whole number of rings about dx sqrt(3)/2 apart,
+        each with round(2 pi r/dx) particles, alternate rings staggered:
+        locally hexagonal), in 3D repeated along z
+        between centre.z + zMin and centre.z + zMax.
+    Each particle gets its volume (field 'volume'), from which SPH sets
+    its mass.
     Velocities are uniform, optionally with a uniform random perturbation
     of amplitude velocityJitter per component (reproducible by seed).
     In a 2D case (dimension 2 in constant/sphDemProperties) the z
@@ -55,19 +64,159 @@ Usage
 #include "Random.H"
 #include "inputChecks.H"
 #include "hdf5Checkpoint.H"
+#include "mathematicalConstants.H"
 
 using namespace Foam;
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
-//- Lattice points of a box region
-void fillBox(const dictionary& region, std::vector<slurry::vec3>& points)
+//- Rings of an annulus about the z axis (layers along z in 3D)
+void fillAnnulus
+(
+    const dictionary& region,
+    const label dimension,
+    std::vector<slurry::vec3>& points,
+    std::vector<scalar>& volumes
+)
 {
-    slurry::input::checkEntries(region, {"type", "min", "max", "spacing"});
+    slurry::input::checkEntries
+    (
+        region,
+        {"type", "centre", "innerRadius", "outerRadius", "spacing",
+         "zMin", "zMax"}
+    );
+    const vector c = slurry::input::readVector(region, "centre", "centre [m]");
+    const scalar ri =
+        slurry::input::readNonNegative(region, "innerRadius", "inner radius [m]");
+    const scalar ro =
+        slurry::input::readPositive(region, "outerRadius", "outer radius [m]");
+    const scalar dx =
+        slurry::input::readPositive(region, "spacing", "spacing [m]");
+    if (!(ro > ri + dx))
+    {
+        FatalIOErrorInFunction(region)
+            << "Entries 'innerRadius' " << ri << " and 'outerRadius' " << ro
+            << " in dictionary " << region.name()
+            << ": the gap must exceed one spacing (" << dx << ")" << nl
+            << exit(FatalIOError);
+    }
+
+    std::vector<scalar> zs{c.z()};
+    scalar depth = 1;
+    if (dimension == 3)
+    {
+        const scalar z0 = c.z() + region.get<scalar>("zMin");
+        const scalar z1 = c.z() + region.get<scalar>("zMax");
+        const label nz = label(std::floor((z1 - z0)/dx + 1e-9));
+        if (nz < 1)
+        {
+            FatalIOErrorInFunction(region)
+                << "Entries 'zMin' and 'zMax' in dictionary " << region.name()
+                << " span less than one spacing" << nl << exit(FatalIOError);
+        }
+        zs.clear();
+        for (label k = 0; k < nz; ++k)
+        {
+            zs.push_back(z0 + (k + 0.5)*dx);
+        }
+        depth = dx;
+    }
+
+    // Rings about dx sqrt(3)/2 apart (a whole number across the gap):
+    // with alternate rings staggered by half a spacing the packing is
+    // locally hexagonal, which the viscous sums see isotropically
+    const label nr = max
+    (
+        label(1),
+        label(std::round((ro - ri)/(dx*std::sqrt(3.0)/2)))
+    );
+    const scalar dr = (ro - ri)/nr;
+    for (label k = 0; k < nr; ++k)
+    {
+        const scalar r = ri + (k + 0.5)*dr;
+        const label nTheta = label(std::round(constant::mathematical::twoPi*r/dx));
+        const scalar dTheta = constant::mathematical::twoPi/nTheta;
+        for (const scalar z : zs)
+        {
+            for (label j = 0; j < nTheta; ++j)
+            {
+                const scalar theta = (j + 0.5*(k % 2))*dTheta;
+                points.push_back
+                (
+                    slurry::vec3
+                    (
+                        c.x() + r*std::cos(theta),
+                        c.y() + r*std::sin(theta),
+                        z
+                    )
+                );
+                volumes.push_back(r*dTheta*dr*depth);
+            }
+        }
+    }
+}
+
+
+//- Lattice points of a box region
+void fillBox
+(
+    const dictionary& region,
+    const label dimension,
+    std::vector<slurry::vec3>& points,
+    std::vector<scalar>& volumes
+)
+{
+    slurry::input::checkEntries
+    (
+        region, {"type", "min", "max", "spacing", "packing"}
+    );
     const vector lo = slurry::input::readVector(region, "min", "corner [m]");
     const vector hi = slurry::input::readVector(region, "max", "corner [m]");
     const scalar dx =
         slurry::input::readPositive(region, "spacing", "lattice spacing [m]");
+    const bool hexagonal =
+        region.found("packing")
+     && slurry::input::readChoice
+        (
+            region, "packing", {"square", "hexagonal"}
+        ) == "hexagonal";
+
+    if (hexagonal)
+    {
+        // 2D: rows along x, about dx sqrt(3)/2 apart (stretched to fill
+        // the height exactly), alternate rows shifted by dx/2
+        if (dimension != 2)
+        {
+            FatalIOErrorInFunction(region)
+                << "Entry 'packing hexagonal' in dictionary " << region.name()
+                << ": hexagonal packing is 2D only" << nl
+                << exit(FatalIOError);
+        }
+        const label nx = label(std::floor((hi.x() - lo.x())/dx + 1e-9));
+        const label ny = max
+        (
+            label(1),
+            label(std::round((hi.y() - lo.y())/(dx*std::sqrt(3.0)/2)))
+        );
+        const scalar dy = (hi.y() - lo.y())/ny;
+        for (label j = 0; j < ny; ++j)
+        {
+            for (label i = 0; i < nx; ++i)
+            {
+                points.push_back
+                (
+                    slurry::vec3
+                    (
+                        lo.x() + (i + 0.25 + 0.5*(j % 2))*dx,
+                        lo.y() + (j + 0.5)*dy,
+                        lo.z()
+                    )
+                );
+                volumes.push_back(dx*dy);
+            }
+        }
+        return;
+    }
 
     label n[3];
     for (direction a = 0; a < 3; ++a)
@@ -106,6 +255,7 @@ void fillBox(const dictionary& region, std::vector<slurry::vec3>& points)
                       : lo[a] + (ijk[a] + 0.5)*dx;
                 }
                 points.push_back(p);
+                volumes.push_back(std::pow(dx, dimension));
             }
         }
     }
@@ -126,6 +276,7 @@ slurry::particleSet fillSet
     );
 
     std::vector<slurry::vec3> points;
+    std::vector<scalar> volumes;
     const dictionary& regions = slurry::input::subDict(dict, "regions");
     for (const entry& e : regions)
     {
@@ -137,10 +288,14 @@ slurry::particleSet fillSet
                 << exit(FatalIOError);
         }
         const word type =
-            slurry::input::readChoice(e.dict(), "type", {"box"});
+            slurry::input::readChoice(e.dict(), "type", {"box", "annulus"});
         if (type == "box")
         {
-            fillBox(e.dict(), points);
+            fillBox(e.dict(), dimension, points, volumes);
+        }
+        else
+        {
+            fillAnnulus(e.dict(), dimension, points, volumes);
         }
     }
 
@@ -154,6 +309,7 @@ slurry::particleSet fillSet
     Random rng(dict.getOrDefault<label>("seed", 1));
 
     slurry::particleSet set(name, points.size());
+    set.add<double>("volume", slurry::outputAndRestart, 0).values() = volumes;
     slurry::vec3* x = set.position();
     slurry::vec3* v = set.velocity();
     std::int64_t* id = set.id();

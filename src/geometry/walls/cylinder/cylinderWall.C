@@ -89,13 +89,14 @@ void Foam::slurry::walls::cylinder::dummyParticles
         }
     }
     const scalar depth = (domain_.dimension() == 2) ? 1 : dx;
+    const scalar dn = layerSpacing(dx);
 
     for (label layer = 0; layer < nLayers; ++layer)
     {
         const scalar r =
             fluidInside_
-          ? radius_ + (layer + 0.5)*dx
-          : radius_ - (layer + 0.5)*dx;
+          ? radius_ + (layer + 0.5)*dn
+          : radius_ - (layer + 0.5)*dn;
         if (r <= 0.25*dx)
         {
             break;
@@ -117,7 +118,7 @@ void Foam::slurry::walls::cylinder::dummyParticles
                     x[ax] = z;
                 }
                 x0.push_back(x);
-                volume.push_back(r*dTheta*dx*depth);
+                volume.push_back(r*dTheta*dn*depth);
             }
         }
     }

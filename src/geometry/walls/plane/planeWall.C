@@ -72,22 +72,28 @@ void Foam::slurry::walls::plane::dummyParticles
             n[k] = label(std::floor(domain_.length()[t[k]]/dx + 0.5));
         }
     }
-    const scalar cellVolume = std::pow(dx, domain_.dimension());
+    // Layers dx sqrt(3)/2 apart, alternate layers shifted by dx/2: a
+    // close-packed arrangement, so that the viscous sums see the wall
+    // isotropically
+    const scalar dn = layerSpacing(dx);
+    const scalar cellVolume = std::pow(dx, domain_.dimension() - 1)*dn;
 
     for (label layer = 0; layer < nLayers; ++layer)
     {
+        const scalar shift = 0.5*(layer % 2);
         for (label i = 0; i < n[0]; ++i)
         {
             for (label j = 0; j < n[1]; ++j)
             {
                 vec3 x = vec3::Zero();
-                x[a] = point_[a] - normal_[a]*(layer + 0.5)*dx;
+                x[a] = point_[a] - normal_[a]*(layer + 0.5)*dn;
                 const label ij[2] = {i, j};
                 for (int k = 0; k < 2; ++k)
                 {
                     if (t[k] < domain_.dimension())
                     {
-                        x[t[k]] = domain_.min()[t[k]] + (ij[k] + 0.5)*dx;
+                        x[t[k]] =
+                            domain_.min()[t[k]] + (ij[k] + 0.25 + shift)*dx;
                     }
                 }
                 x0.push_back(x);

@@ -124,6 +124,19 @@ public:
             );
         }
 
+        //- Distance between layers of dummy particles: dx sqrt(3)/2, the
+        //  row spacing of a close packing
+        static scalar layerSpacing(const scalar dx)
+        {
+            return 0.8660254037844386*dx;
+        }
+
+        //- Layers needed to cover a depth behind the wall
+        static label layersFor(const scalar depth, const scalar dx)
+        {
+            return label(std::ceil(depth/layerSpacing(dx) - 1e-9));
+        }
+
         //- Reference positions and volumes of nLayers layers of dummy
         //  particles of spacing dx behind the wall
         virtual void dummyParticles
