@@ -24,6 +24,9 @@ Usage
         Read and check every input, load the start state, print the
         set-up and stop before the first step.
 
+      - \par -listModels
+        List the keywords of every run-time selectable model family.
+
       - \par -endTime \<time\>
         Stop at this time instead of the endTime of system/controlDict
         (writing the state there), e.g. to run a case in stages.
@@ -41,6 +44,8 @@ Usage
 #include "Time.H"
 #include "sigFpe.H"
 #include "sphDemSolver.H"
+#include "wall.H"
+#include "rheologyModel.H"
 
 using namespace Foam;
 
@@ -61,12 +66,34 @@ int main(int argc, char *argv[])
         "Read and check all input, print the set-up, stop before stepping"
     );
 
+    argList::addBoolOption
+    (
+        "listModels",
+        "List the keywords of every run-time selectable model family and exit"
+    );
     argList::addOption
     (
         "endTime",
         "time",
         "Stop at this time (and write) instead of controlDict's endTime"
     );
+
+    // -listModels needs no case
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::string(argv[i]) == "-listModels")
+        {
+            Info<< "particleModel (model in constant/sphDemProperties): "
+                << flatOutput(slurry::particleModel::dictionaryConstructorTablePtr_->sortedToc()) << nl
+                << "wall (type in the walls of constant/sphProperties): "
+                << flatOutput(slurry::wall::dictionaryConstructorTablePtr_->sortedToc()) << nl
+                << "rheologyModel (constant/rheologyProperties): "
+                << flatOutput(slurry::rheologyModel::dictionaryConstructorTablePtr_->sortedToc()) << nl
+                << "kernel (constant/sphProperties): wendlandC2 wendlandC4 cubicSpline" << nl
+                << "viscousTerm (constant/sphProperties): monaghanCleary morris" << nl;
+            return 0;
+        }
+    }
 
     #include "setRootCase.H"
 
