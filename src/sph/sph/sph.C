@@ -162,10 +162,11 @@ void Foam::slurry::particleModels::sph::readSettings()
         );
     }
 
-    wallLayers_ = wall::layersFor(2*h_, dx_);
+    wallDepth_ = 2*h_;
     if (d.found("wallLayers"))
     {
-        wallLayers_ = input::readLabelAtLeast(d, "wallLayers", 1, "wall layers");
+        wallDepth_ =
+            dx_*input::readLabelAtLeast(d, "wallLayers", 1, "wall layers");
     }
     loadInterval_ = 1;
     if (const dictionary* wl = d.findDict("wallLoads"))
@@ -195,23 +196,47 @@ void Foam::slurry::particleModels::sph::makeWalls()
             walls_.append(wall::New(e.keyword(), e.dict(), context_.domain));
         }
     }
+    loads_.assign(walls_.size(), wallLoad());
+}
 
+
+void Foam::slurry::particleModels::sph::makeDummies()
+{
+    // The layouts continue the fluid's packing: fitted to the positions of
+    // a fresh start, restored from the checkpoint on a restart
+    if (layouts_.size() != std::size_t(walls_.size()))
+    {
+        layouts_.clear();
+        forAll(walls_, w)
+        {
+            layouts_.push_back
+            (
+                walls_[w].fitLayout(set_.position(), set_.size(), dx_)
+            );
+        }
+    }
+
+    wx0_.clear();
+    wWall_.clear();
     std::vector<scalar> volume;
     forAll(walls_, w)
     {
         const std::size_t before = wx0_.size();
-        walls_[w].dummyParticles(dx_, wallLayers_, wx0_, volume);
+        walls_[w].dummyParticles(dx_, wallDepth_, layouts_[w], wx0_, volume);
         wWall_.resize(wx0_.size(), int(w));
         for (std::size_t k = before; k < wx0_.size(); ++k)
         {
+            // The neighbour search needs positions inside the box along
+            // periodic axes
+            context_.domain.wrap(wx0_[k]);
             if (!context_.domain.contains(wx0_[k]))
             {
                 FatalIOErrorInFunction(sphDict_)
                     << "Dummy particles of wall '" << walls_[w].name()
-                    << "' (" << wallLayers_ << " layers of spacing " << dx_
-                    << ") reach " << str(wx0_[k]).c_str()
+                    << "' (to " << wallDepth_ << " m behind it) reach "
+                    << str(wx0_[k]).c_str()
                     << ", outside the domain of constant/sphDemProperties:"
-                    << " enlarge the domain by " << wallLayers_*dx_
+                    << " enlarge the domain by " << wallDepth_
                     << " m beyond the wall" << nl << exit(FatalIOError);
             }
         }
@@ -234,7 +259,6 @@ void Foam::slurry::particleModels::sph::makeWalls()
     {
         wMass_[k] = eos_.rho0*volume[k];
     }
-    loads_.assign(walls_.size(), wallLoad());
 }
 
 
@@ -427,6 +451,12 @@ void Foam::slurry::particleModels::sph::start()
 {
     const std::size_t n = set_.size();
     time_ = context_.runTime.value();
+
+    if (!initialised_)
+    {
+        layouts_.clear();
+    }
+    makeDummies();
 
     double* m = set_.get<double>("mass").begin();
     const double* V = set_.found("volume") ? set_.get<double>("volume").begin() : nullptr;
@@ -628,6 +658,18 @@ void Foam::slurry::particleModels::sph::saveState
 ) const
 {
     s[set_.name() + ".sph.initialised"] = initialised_ ? 1 : 0;
+    for (std::size_t w = 0; w < layouts_.size(); ++w)
+    {
+        const std::string key =
+            set_.name() + ".sph.wall." + walls_[w].name() + ".";
+        s[key + "spacing"] = layouts_[w].spacing;
+        s[key + "firstDepth"] = layouts_[w].firstDepth;
+        s[key + "stagger"] = layouts_[w].stagger;
+        for (int k = 0; k < 3; ++k)
+        {
+            s[key + "offset" + char('x' + k)] = layouts_[w].offset[k];
+        }
+    }
 }
 
 
@@ -638,6 +680,26 @@ void Foam::slurry::particleModels::sph::restoreState
 {
     const auto it = s.find(set_.name() + ".sph.initialised");
     initialised_ = (it != s.end() && it->second > 0);
+    layouts_.clear();
+    forAll(walls_, w)
+    {
+        const std::string key =
+            set_.name() + ".sph.wall." + walls_[w].name() + ".";
+        if (!s.count(key + "spacing"))
+        {
+            layouts_.clear();
+            return;
+        }
+        wall::dummyLayout L;
+        L.spacing = s.at(key + "spacing");
+        L.firstDepth = s.at(key + "firstDepth");
+        L.stagger = s.at(key + "stagger") > 0;
+        for (int k = 0; k < 3; ++k)
+        {
+            L.offset[k] = s.at(key + "offset" + char('x' + k));
+        }
+        layouts_.push_back(L);
+    }
 }
 
 
@@ -682,13 +744,21 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << viscousNumber_ << ", force " << forceNumber_ << nl
         << "    rheology            ";
     rheology_->writeInfo(os);
-    os  << nl << "    walls               " << walls_.size() << ", "
-        << wx0_.size() << " dummy particles in " << wallLayers_
-        << " layers" << nl;
+    os  << nl << "    walls               " << walls_.size()
+        << ", dummy particles to " << wallDepth_ << " m behind each" << nl;
     forAll(walls_, w)
     {
         os  << "      " << walls_[w].name() << ": ";
         walls_[w].writeInfo(os);
+        if (std::size_t(w) < layouts_.size())
+        {
+            const wall::dummyLayout& L = layouts_[w];
+            os  << nl << "        dummy layers " << L.spacing/dx_
+                << " dx apart, first " << L.firstDepth/dx_
+                << " dx behind, offset (" << L.offset[0] << ' '
+                << L.offset[1] << ' ' << L.offset[2] << ") dx"
+                << (L.stagger ? ", staggered" : "");
+        }
         os  << nl;
     }
 }

@@ -99,7 +99,7 @@ Usage
         densityDiffusion    0;              // optional delta (0.1 typical)
         maxDensityVariation 0.3;            // optional failure threshold
         timeStep            { cfl 0.25; viscous 0.125; force 0.25; }  // optional
-        wallLayers          3;              // optional, default ceil(2h/dx)
+        wallLayers          3;              // optional: depth of dummies in dx, default 2h
         wallLoads           { writeInterval 1; }   // optional [steps]
         walls
         {
@@ -196,7 +196,7 @@ private:
         scalar cfl_;
         scalar viscousNumber_;
         scalar forceNumber_;
-        label wallLayers_;
+        scalar wallDepth_;
         label loadInterval_;
 
         autoPtr<rheologyModel> rheology_;
@@ -214,6 +214,7 @@ private:
         std::vector<scalar> wRho_;
         std::vector<scalar> wMass_;
         std::vector<int> wWall_;       //- index of the wall
+        std::vector<wall::dummyLayout> layouts_;
         std::vector<scalar> wDist_;    //- distance behind the wall (> 0)
 
         //- Rigid motion of each wall at the evaluation time (the no-slip
@@ -250,6 +251,9 @@ private:
 
         void readSettings();
         void makeWalls();
+
+        //- Dummy particles of every wall, continuing the fluid's packing
+        void makeDummies();
 
         //- Dummy positions, velocities and accelerations at time t
         void placeWalls(const scalar t);

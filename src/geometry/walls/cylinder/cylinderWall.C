@@ -66,7 +66,8 @@ Foam::slurry::walls::cylinder::cylinder
 void Foam::slurry::walls::cylinder::dummyParticles
 (
     const scalar dx,
-    const label nLayers,
+    const scalar depth,
+    const dummyLayout& layout,
     std::vector<vec3>& x0,
     std::vector<scalar>& volume
 ) const
@@ -88,15 +89,17 @@ void Foam::slurry::walls::cylinder::dummyParticles
             zs.push_back(domain_.min()[ax] + (k + 0.5)*dx);
         }
     }
-    const scalar depth = (domain_.dimension() == 2) ? 1 : dx;
-    const scalar dn = layerSpacing(dx);
+    const scalar axialDepth = (domain_.dimension() == 2) ? 1 : dx;
+    const scalar dn = layout.spacing;
+    const label nLayers =
+        label(std::floor((depth - layout.firstDepth)/dn + 1e-9)) + 1;
 
     for (label layer = 0; layer < nLayers; ++layer)
     {
         const scalar r =
             fluidInside_
-          ? radius_ + (layer + 0.5)*dn
-          : radius_ - (layer + 0.5)*dn;
+          ? radius_ + layout.firstDepth + layer*dn
+          : radius_ - layout.firstDepth - layer*dn;
         if (r <= 0.25*dx)
         {
             break;
@@ -118,7 +121,7 @@ void Foam::slurry::walls::cylinder::dummyParticles
                     x[ax] = z;
                 }
                 x0.push_back(x);
-                volume.push_back(r*dTheta*dn*depth);
+                volume.push_back(r*dTheta*dn*axialDepth);
             }
         }
     }

@@ -79,7 +79,8 @@ public:
     void dummyParticles
     (
         const scalar dx,
-        const label nLayers,
+        const scalar depth,
+        const dummyLayout& layout,
         std::vector<vec3>& x0,
         std::vector<scalar>& volume
     ) const override;

@@ -45,10 +45,70 @@ Foam::slurry::walls::plane::plane
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::slurry::wall::dummyLayout Foam::slurry::walls::plane::fitLayout
+(
+    const vec3* x,
+    const std::size_t n,
+    const scalar dx
+) const
+{
+    dummyLayout L{dx, 0.5*dx, vec3::Constant(0.5), false};
+    // The row of fluid particles nearest the wall
+    scalar dMin = VGREAT;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const scalar d = signedDistance0(x[i]);
+        if (d > 0)
+        {
+            dMin = min(dMin, d);
+        }
+    }
+    if (dMin == VGREAT)
+    {
+        return L;
+    }
+    scalar sum = 0;
+    label count = 0;
+    std::size_t first = n;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const scalar d = signedDistance0(x[i]);
+        if (d > 0 && d < dMin + 0.25*dx)
+        {
+            sum += d;
+            ++count;
+            first = min(first, i);
+        }
+    }
+    const scalar d0 = sum/count;
+
+    // The next row: its distance gives the row spacing to continue
+    scalar d1 = VGREAT;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const scalar d = signedDistance0(x[i]);
+        if (d > dMin + 0.25*dx)
+        {
+            d1 = min(d1, d);
+        }
+    }
+    L.spacing = (d1 < d0 + 2*dx) ? d1 - d0 : 2*d0;
+    L.firstDepth = max(L.spacing - d0, 0.1*dx);
+    L.stagger = (L.spacing < 0.95*dx);
+    for (int k = 0; k < 3; ++k)
+    {
+        const scalar s = (x[first][k] - domain_.min()[k])/dx;
+        L.offset[k] = s - std::floor(s);
+    }
+    return L;
+}
+
+
 void Foam::slurry::walls::plane::dummyParticles
 (
     const scalar dx,
-    const label nLayers,
+    const scalar depth,
+    const dummyLayout& layout,
     std::vector<vec3>& x0,
     std::vector<scalar>& volume
 ) const
@@ -72,28 +132,29 @@ void Foam::slurry::walls::plane::dummyParticles
             n[k] = label(std::floor(domain_.length()[t[k]]/dx + 0.5));
         }
     }
-    // Layers dx sqrt(3)/2 apart, alternate layers shifted by dx/2: a
-    // close-packed arrangement, so that the viscous sums see the wall
-    // isotropically
-    const scalar dn = layerSpacing(dx);
+    const scalar dn = layout.spacing;
+    const label nLayers =
+        label(std::floor((depth - layout.firstDepth)/dn + 1e-9)) + 1;
     const scalar cellVolume = std::pow(dx, domain_.dimension() - 1)*dn;
 
     for (label layer = 0; layer < nLayers; ++layer)
     {
-        const scalar shift = 0.5*(layer % 2);
+        // Hexagonal: the first layer alternates with the fluid's first row
+        const scalar shift = layout.stagger ? 0.5*((layer + 1) % 2) : 0;
         for (label i = 0; i < n[0]; ++i)
         {
             for (label j = 0; j < n[1]; ++j)
             {
                 vec3 x = vec3::Zero();
-                x[a] = point_[a] - normal_[a]*(layer + 0.5)*dn;
+                x[a] = point_[a] - normal_[a]*(layout.firstDepth + layer*dn);
                 const label ij[2] = {i, j};
                 for (int k = 0; k < 2; ++k)
                 {
                     if (t[k] < domain_.dimension())
                     {
                         x[t[k]] =
-                            domain_.min()[t[k]] + (ij[k] + 0.25 + shift)*dx;
+                            domain_.min()[t[k]]
+                          + (ij[k] + layout.offset[t[k]] + shift)*dx;
                     }
                 }
                 x0.push_back(x);

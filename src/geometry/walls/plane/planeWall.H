@@ -7,8 +7,11 @@ Class
 Description
     A plane wall through 'point' whose 'normal' points into the fluid.
     Dummy particles (SPH) need the normal along a coordinate axis: they
-    form a lattice over the domain box in the other directions, aligned
-    with a fill that starts half a spacing inside the box.
+    continue the lattice of the fluid particles nearest the wall (found at
+    the first start: layer spacing twice the distance of that row from the
+    wall, the same tangential offset for a square packing, alternating by
+    dx/2 for a hexagonal one), over the domain box in the other
+    directions.
 
 Usage
     \verbatim
@@ -50,10 +53,18 @@ public:
         return (x0 - point_).dot(normal_);
     }
 
+    dummyLayout fitLayout
+    (
+        const vec3* x,
+        const std::size_t n,
+        const scalar dx
+    ) const override;
+
     void dummyParticles
     (
         const scalar dx,
-        const label nLayers,
+        const scalar depth,
+        const dummyLayout& layout,
         std::vector<vec3>& x0,
         std::vector<scalar>& volume
     ) const override;

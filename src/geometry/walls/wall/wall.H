@@ -58,6 +58,22 @@ namespace slurry
 
 class wall
 {
+public:
+
+    //- How the dummy layers continue the fluid's packing behind a wall:
+    //  the first layer lies 'firstDepth' behind the wall, the next ones
+    //  'spacing' apart; 'offset' places the lattice along the tangential
+    //  axes (fraction of dx); 'stagger' shifts alternate layers by dx/2
+    //  (hexagonal packing)
+    struct dummyLayout
+    {
+        scalar spacing;
+        scalar firstDepth;
+        vec3 offset;
+        bool stagger;
+    };
+
+
 protected:
 
     // Protected data
@@ -124,25 +140,34 @@ public:
             );
         }
 
-        //- Distance between layers of dummy particles: dx sqrt(3)/2, the
-        //  row spacing of a close packing
-        static scalar layerSpacing(const scalar dx)
+        //- Default layout: close-packed layers dx sqrt(3)/2 apart,
+        //  staggered
+        static dummyLayout closePacked(const scalar dx)
         {
-            return 0.8660254037844386*dx;
+            const scalar s = 0.8660254037844386*dx;
+            return {s, 0.5*s, vec3::Constant(0.5), true};
         }
 
-        //- Layers needed to cover a depth behind the wall
-        static label layersFor(const scalar depth, const scalar dx)
+        //- The layout that continues the packing of the fluid particles x
+        //  (reference positions) behind this wall; the default ignores
+        //  them and returns closePacked
+        virtual dummyLayout fitLayout
+        (
+            const vec3* x,
+            const std::size_t n,
+            const scalar dx
+        ) const
         {
-            return label(std::ceil(depth/layerSpacing(dx) - 1e-9));
+            return closePacked(dx);
         }
 
-        //- Reference positions and volumes of nLayers layers of dummy
-        //  particles of spacing dx behind the wall
+        //- Reference positions and volumes of the layers of dummy
+        //  particles behind the wall covering 'depth'
         virtual void dummyParticles
         (
             const scalar dx,
-            const label nLayers,
+            const scalar depth,
+            const dummyLayout& layout,
             std::vector<vec3>& x0,
             std::vector<scalar>& volume
         ) const = 0;
