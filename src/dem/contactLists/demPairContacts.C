@@ -1,0 +1,271 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "demPairContacts.H"
+#include "demIdMap.H"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#ifdef _OPENMP
+    #include <omp.h>
+#endif
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::slurry::dem::pairContactList::pairContactList(const std::string& name)
+:
+    state_(name),
+    built_(false),
+    nBuilds_(0),
+    nCarried_(0)
+{
+    // The standard fields of a set are not used by a contact list
+    for (const auto& f : state_.fields())
+    {
+        f->setFlags(noFlags);
+    }
+    state_.add<std::int64_t>("idI", restart, -1);
+    state_.add<std::int64_t>("idJ", restart, -1);
+    state_.add<vec3>("tangentialOverlap", restart, vec3::Zero());
+    state_.add<vec3>("rollingTorque", restart, vec3::Zero());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::slurry::dem::pairContactList::valid
+(
+    const std::int64_t* id,
+    const std::size_t n
+) const
+{
+    return
+        built_
+     && ids_.size() == n
+     && (n == 0 || std::memcmp(ids_.data(), id, n*sizeof(std::int64_t)) == 0);
+}
+
+
+std::size_t Foam::slurry::dem::pairContactList::nWithHistory() const
+{
+    const vec3* S = tangentialOverlap();
+    const vec3* M = rollingTorque();
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < state_.size(); ++k)
+    {
+        count += (!S[k].isZero(0) || !M[k].isZero(0));
+    }
+    return count;
+}
+
+
+void Foam::slurry::dem::pairContactList::build
+(
+    cellLinkedList& cells,
+    const vec3* x,
+    const double* R,
+    const std::int64_t* id,
+    const std::size_t n,
+    const double skin
+)
+{
+    if (n > std::size_t(UINT32_MAX))
+    {
+        throw std::length_error("pairContactList: more than 2^32 particles");
+    }
+
+    // 1. The histories of the state, by the current index of the partner
+    //    with the smaller index
+    struct carried
+    {
+        std::uint32_t partner;
+        std::uint32_t old;
+        bool flip;
+    };
+
+    idMap map;
+    map.build(id, n);
+
+    const std::size_t nOld = state_.size();
+    const std::int64_t* oI = state_.get<std::int64_t>("idI").begin();
+    const std::int64_t* oJ = state_.get<std::int64_t>("idJ").begin();
+    const vec3* oS = tangentialOverlap();
+    const vec3* oM = rollingTorque();
+
+    std::vector<std::size_t> oldStart(n + 1, 0);
+    std::vector<std::int64_t> oldLo(nOld, -1);
+    for (std::size_t k = 0; k < nOld; ++k)
+    {
+        if (oS[k].isZero(0) && oM[k].isZero(0))
+        {
+            continue;
+        }
+        const std::int64_t a = map(oI[k]);
+        const std::int64_t b = map(oJ[k]);
+        if (a < 0 || b < 0 || a == b)
+        {
+            continue;
+        }
+        oldLo[k] = std::min(a, b);
+        ++oldStart[oldLo[k] + 1];
+    }
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        oldStart[p + 1] += oldStart[p];
+    }
+    std::vector<carried> oldRows(oldStart[n]);
+    {
+        std::vector<std::size_t> fill(oldStart.begin(), oldStart.end() - 1);
+        for (std::size_t k = 0; k < nOld; ++k)
+        {
+            if (oldLo[k] < 0)
+            {
+                continue;
+            }
+            const std::int64_t a = map(oI[k]);
+            const std::int64_t b = map(oJ[k]);
+            oldRows[fill[oldLo[k]]++] =
+                {std::uint32_t(std::max(a, b)), std::uint32_t(k), a > b};
+        }
+    }
+
+    // 2. The pairs within the skin, rows ascending in j
+    cells.build(x, n);
+
+    int nThreads = 1;
+    #ifdef _OPENMP
+    nThreads = omp_get_max_threads();
+    #endif
+    if (n < parallelThreshold)
+    {
+        nThreads = 1;
+    }
+
+    std::vector<std::vector<std::uint32_t>> buffers(nThreads);
+    std::vector<std::size_t> counts(n);
+
+    #pragma omp parallel num_threads(nThreads)
+    {
+        int t = 0;
+        #ifdef _OPENMP
+        t = omp_get_thread_num();
+        #endif
+        const std::size_t lo = n*t/nThreads;
+        const std::size_t hi = n*(t + 1)/nThreads;
+        std::vector<std::uint32_t>& buf = buffers[t];
+        buf.clear();
+        buf.reserve((hi - lo)*8);
+
+        for (std::size_t i = lo; i < hi; ++i)
+        {
+            const std::size_t before = buf.size();
+            const double Ri = R[i] + skin;
+            cells.forNeighbours
+            (
+                i, x,
+                [&](std::size_t j, const vec3&, double r2)
+                {
+                    if (j > i)
+                    {
+                        const double c = Ri + R[j];
+                        if (r2 < c*c)
+                        {
+                            buf.push_back(std::uint32_t(j));
+                        }
+                    }
+                }
+            );
+            std::sort(buf.begin() + before, buf.end());
+            counts[i] = buf.size() - before;
+        }
+    }
+
+    rowStart_.resize(n + 1);
+    rowStart_[0] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        rowStart_[i + 1] = rowStart_[i] + counts[i];
+    }
+    const std::size_t np = rowStart_[n];
+
+    first_.resize(np);
+    second_.resize(np);
+    std::vector<std::int64_t> newI(np), newJ(np);
+    std::vector<vec3> newS(np, vec3::Zero()), newM(np, vec3::Zero());
+    std::size_t nCarried = 0;
+
+    #pragma omp parallel num_threads(nThreads) reduction(+:nCarried)
+    {
+        int t = 0;
+        #ifdef _OPENMP
+        t = omp_get_thread_num();
+        #endif
+        const std::size_t lo = n*t/nThreads;
+        const std::size_t hi = n*(t + 1)/nThreads;
+        const std::vector<std::uint32_t>& buf = buffers[t];
+        std::size_t b = 0;
+        for (std::size_t i = lo; i < hi; ++i)
+        {
+            for (std::size_t k = rowStart_[i]; k < rowStart_[i + 1]; ++k)
+            {
+                const std::uint32_t j = buf[b++];
+                first_[k] = std::uint32_t(i);
+                second_[k] = j;
+                newI[k] = id[i];
+                newJ[k] = id[j];
+
+                // 3. Carry the history (i's side; flipped if stored as j's)
+                for (std::size_t c = oldStart[i]; c < oldStart[i + 1]; ++c)
+                {
+                    if (oldRows[c].partner == j)
+                    {
+                        const std::uint32_t o = oldRows[c].old;
+                        newS[k] = oldRows[c].flip ? vec3(-oS[o]) : oS[o];
+                        newM[k] = oldRows[c].flip ? vec3(-oM[o]) : oM[o];
+                        ++nCarried;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    nCarried_ = nCarried;
+
+    state_.resize(np);
+    state_.get<std::int64_t>("idI").values().swap(newI);
+    state_.get<std::int64_t>("idJ").values().swap(newJ);
+    state_.get<vec3>("tangentialOverlap").values().swap(newS);
+    state_.get<vec3>("rollingTorque").values().swap(newM);
+
+    // 4. Pairs by their second partner, ascending in the first
+    secondStart_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < np; ++k)
+    {
+        ++secondStart_[second_[k] + 1];
+    }
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        secondStart_[p + 1] += secondStart_[p];
+    }
+    secondPairs_.resize(np);
+    {
+        std::vector<std::size_t> fill
+        (
+            secondStart_.begin(), secondStart_.end() - 1
+        );
+        for (std::size_t k = 0; k < np; ++k)
+        {
+            secondPairs_[fill[second_[k]]++] = std::uint32_t(k);
+        }
+    }
+
+    ids_.assign(id, id + n);
+    built_ = true;
+    ++nBuilds_;
+}
+
+
+// ************************************************************************* //

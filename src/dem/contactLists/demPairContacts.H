@@ -1,0 +1,172 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::dem::pairContactList
+
+Description
+    The persistent list of particle pairs of a DEM set that may touch, with
+    the contact history of each (tangential overlap, EPSD rolling torque).
+    Free of OpenFOAM.
+
+    A Verlet list: every pair (i, j), i < j, whose gap is below the skin,
+    \f$ |x_i - x_j| < R_i + R_j + s \f$, found with a cell-linked list.  It
+    stays valid until a particle has moved s/2 (the caller tests that) or
+    the set was reordered (valid() tests that).  Pairs are ordered by i,
+    and within a row by j; the pairs of particle p as the second partner
+    are indexed too (secondBegin/secondEnd), so that a force sweep over the
+    pairs stores one result per pair and a particle then gathers its own
+    sum without scattered writes, in ascending partner order.  That order
+    does not depend on when the list was built, and non-touching pairs add
+    exact zeros, so the sums, and thus the run, do not depend on the
+    rebuild times or the thread count (restarts are bit-identical).
+
+    Storage is a particleSet (state()), one entry per pair: idI, idJ
+    (particle ids, int64) and tangentialOverlap, rollingTorque (vec3) of
+    i's side (j's is the opposite).  It is saved in checkpoints as the
+    model's state set.  A rebuild carries the history of every pair that
+    is still listed over by particle id, so neither the solver's sorting
+    nor a restart loses a contact.
+
+SourceFiles
+    demPairContacts.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_dem_demPairContacts_H
+#define slurry_dem_demPairContacts_H
+
+#include "particleSet.H"
+#include "cellLinkedList.H"
+
+namespace Foam
+{
+namespace slurry
+{
+namespace dem
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class pairContactList Declaration
+\*---------------------------------------------------------------------------*/
+
+class pairContactList
+{
+    // Private data
+
+        //- Pairs and their histories, by particle id (the saved state)
+        particleSet state_;
+
+        //- Index pairs (valid while built)
+        std::vector<std::uint32_t> first_;
+        std::vector<std::uint32_t> second_;
+
+        //- Pairs with first partner p: [rowStart_[p], rowStart_[p + 1])
+        std::vector<std::size_t> rowStart_;
+
+        //- Pairs with second partner p: secondPairs_[secondStart_[p] ..]
+        std::vector<std::size_t> secondStart_;
+        std::vector<std::uint32_t> secondPairs_;
+
+        //- Ids at the last build
+        std::vector<std::int64_t> ids_;
+
+        bool built_;
+
+        std::size_t nBuilds_;
+        std::size_t nCarried_;
+
+
+public:
+
+    // Constructors
+
+        //- Empty list whose state set has the given name
+        explicit pairContactList(const std::string& name);
+
+
+    // Access
+
+        particleSet& state() { return state_; }
+        const particleSet& state() const { return state_; }
+
+        std::size_t size() const { return first_.size(); }
+
+        const std::uint32_t* first() const { return first_.data(); }
+        const std::uint32_t* second() const { return second_.data(); }
+
+        std::size_t rowBegin(std::size_t p) const { return rowStart_[p]; }
+        std::size_t rowEnd(std::size_t p) const { return rowStart_[p + 1]; }
+
+        std::size_t secondBegin(std::size_t p) const
+        {
+            return secondStart_[p];
+        }
+        std::size_t secondEnd(std::size_t p) const
+        {
+            return secondStart_[p + 1];
+        }
+        std::uint32_t secondPair(std::size_t k) const
+        {
+            return secondPairs_[k];
+        }
+
+        vec3* tangentialOverlap()
+        {
+            return state_.get<vec3>("tangentialOverlap").begin();
+        }
+        vec3* rollingTorque()
+        {
+            return state_.get<vec3>("rollingTorque").begin();
+        }
+        const vec3* tangentialOverlap() const
+        {
+            return state_.get<vec3>("tangentialOverlap").begin();
+        }
+        const vec3* rollingTorque() const
+        {
+            return state_.get<vec3>("rollingTorque").begin();
+        }
+
+        //- Whether the list is built for the particles with these ids in
+        //  this order (false after the solver sorted the set, and before
+        //  the first build)
+        bool valid(const std::int64_t* id, std::size_t n) const;
+
+        //- Number of builds so far, and of histories carried by the last
+        std::size_t nBuilds() const { return nBuilds_; }
+        std::size_t nCarried() const { return nCarried_; }
+
+        //- Number of pairs with a non-zero history
+        std::size_t nWithHistory() const;
+
+
+    // Edit
+
+        //- Find the pairs within the skin with the cells (cut-off at
+        //  least 2 max(R) + skin, built here on x) and carry the history of
+        //  every listed pair of the state by particle id
+        void build
+        (
+            cellLinkedList& cells,
+            const vec3* x,
+            const double* R,
+            const std::int64_t* id,
+            std::size_t n,
+            double skin
+        );
+
+        //- Forget the index pairs (the state is kept)
+        void invalidate() { built_ = false; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace dem
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

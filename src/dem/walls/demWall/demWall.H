@@ -1,0 +1,250 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::dem::demWall
+
+Description
+    A wall of the DEM model (the 'walls' dictionary of constant/
+    demProperties): a plane or a cylinder of the geometry library (see
+    wall, plane, cylinder) or a triangulated surface read from an STL or
+    OBJ file through OpenFOAM's triSurface, made of a DEM material and
+    moved by a prescribed motion (wallMotion: rotation and translation with
+    Function1 speeds).
+
+    Geometry is held in the wall's reference frame (t = 0); a particle at x
+    is seen at \f$ x_0 = R^T (x - o) + o_0 \f$ for the pose (R, o) at time
+    t, and a contact found there is mapped back.  The contact geometry:
+      - plane: signed distance \f$ d = (x_0 - p)\cdot n \f$ of the centre,
+        normal n (towards the particles), closest point \f$ x_0 - d n \f$;
+      - cylinder of radius \f$ R_c \f$: \f$ d = R_c - r \f$ for particles
+        inside (a drum, a cup), \f$ d = r - R_c \f$ outside (a bob), r the
+        distance from the axis, normal along the radius towards the
+        particles;
+      - triSurface: the contacts of triMesh (faces, edges and vertices,
+        each touched feature once, two-sided).
+    A particle of radius R touches when d < R; the overlap is R - d.  The
+    effective radius of a wall contact is the particle's (the wall is flat
+    on the particle's scale, as in LIGGGHTS' primitive and mesh walls).
+
+Usage
+    \verbatim
+        walls
+        {
+            floor   { type plane; point (0 0 0); normal (0 0 1); material steel; }
+            drum
+            {
+                type         cylinder;
+                centre       (0 0 0);
+                axis         (0 0 1);
+                radius       0.05;
+                particleSide inside;        // inside | outside
+                material     steel;
+                motion { origin (0 0 0); axis (0 0 1); omega constant 3; }
+            }
+            hopper
+            {
+                type        triSurface;
+                file        "hopper.stl";   // in constant/triSurface
+                scale       0.001;          // optional, default 1
+                material    steel;
+            }
+        }
+    \endverbatim
+
+    \table
+        Property     | Description                              | Required
+        type         | plane, cylinder or triSurface            | yes
+        material     | a material of 'materials'                | yes
+        motion       | prescribed motion (wallMotion)           | no
+        point normal | plane: a point and the normal            | plane
+        centre axis radius | cylinder                           | cylinder
+        particleSide | cylinder: inside or outside (or fluidSide) | cylinder
+        file         | triSurface: STL/OBJ file, relative to constant/triSurface | triSurface
+        scale        | triSurface: factor on the points         | no (1)
+    \endtable
+
+    The torque on a wall is reported about its motion origin (moved with
+    the wall); for a fixed plane about its point, for a fixed cylinder
+    about its centre, for a fixed triSurface about the centre of its
+    bounding box.
+
+SourceFiles
+    demWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_dem_demWall_H
+#define slurry_dem_demWall_H
+
+#include "wall.H"
+#include "demTriMesh.H"
+#include "materialTable.H"
+
+#include <memory>
+
+namespace Foam
+{
+class Time;
+
+namespace slurry
+{
+namespace dem
+{
+
+/*---------------------------------------------------------------------------*\
+                           Class demWall Declaration
+\*---------------------------------------------------------------------------*/
+
+class demWall
+{
+public:
+
+    enum class shapeType { plane, cylinder, triSurface };
+
+
+private:
+
+    // Private data
+
+        word name_;
+        shapeType shape_;
+        label material_;
+
+        //- The analytic wall of the geometry library (plane, cylinder)
+        autoPtr<slurry::wall> analytic_;
+
+        //- The motion of a triSurface wall
+        std::unique_ptr<wallMotion> surfaceMotion_;
+
+        // Plane
+        vec3 point_;
+        vec3 normal_;
+
+        // Cylinder
+        vec3 centre_;
+        vec3 axis_;
+        double radius_;
+        bool inside_;
+
+        // triSurface
+        fileName file_;
+        double scale_;
+        std::unique_ptr<triMesh> mesh_;
+
+        //- The motion's rotation leaves the geometry unchanged
+        bool rotationInvariant_;
+
+        vec3 torqueCentre0_;
+
+
+public:
+
+    // Constructors
+
+        //- From the wall's dictionary; materials are looked up in table
+        demWall
+        (
+            const word& name,
+            const dictionary& dict,
+            const domainBox& domain,
+            const materialTable& table,
+            const Time& runTime
+        );
+
+
+    // Access
+
+        const word& name() const { return name_; }
+        shapeType shape() const { return shape_; }
+        bool isSurface() const { return shape_ == shapeType::triSurface; }
+        label material() const { return material_; }
+        const wallMotion& motion() const;
+        bool moving() const { return motion().moving(); }
+        bool rotationInvariant() const { return rotationInvariant_; }
+        const triMesh& mesh() const { return *mesh_; }
+        triMesh& mesh() { return *mesh_; }
+        const vec3& torqueCentre0() const { return torqueCentre0_; }
+
+
+    // Geometry (reference frame)
+
+        //- Signed distance of a centre from a plane or cylinder, positive
+        //  on the particles' side
+        double distance(const vec3& x0) const
+        {
+            if (shape_ == shapeType::plane)
+            {
+                return (x0 - point_).dot(normal_);
+            }
+            const vec3 d = x0 - centre_;
+            const double r = (d - d.dot(axis_)*axis_).norm();
+            return inside_ ? radius_ - r : r - radius_;
+        }
+
+        //- Contact of the sphere (x0, R) with a plane or cylinder: true
+        //  if touching (distance < R), with c filled
+        bool contact(const vec3& x0, const double R, meshContact& c) const
+        {
+            if (shape_ == shapeType::plane)
+            {
+                const double d = (x0 - point_).dot(normal_);
+                if (!(d < R))
+                {
+                    return false;
+                }
+                c.feature = 0;
+                c.distance = d;
+                c.normal = normal_;
+                c.point = x0 - d*normal_;
+                return true;
+            }
+            const vec3 d = x0 - centre_;
+            const vec3 rv = d - d.dot(axis_)*axis_;
+            const double r = rv.norm();
+            const double dist = inside_ ? radius_ - r : r - radius_;
+            if (!(dist < R) || !(r > 0))
+            {
+                return false;
+            }
+            const vec3 u = rv/r;
+            c.feature = 0;
+            c.distance = dist;
+            c.normal = inside_ ? vec3(-u) : u;
+            c.point = x0 - dist*c.normal;
+            return true;
+        }
+
+        //- Largest displacement of the wall's geometry near the particles
+        //  between the poses a and b (for the neighbour-list skin), with
+        //  lever the largest distance of a particle from the motion origin
+        double displacement
+        (
+            const wallMotion::pose& a,
+            const wallMotion::pose& b,
+            double lever
+        ) const;
+
+
+    // Output
+
+        //- Surface in the reference frame
+        void surface
+        (
+            std::vector<vec3>& points,
+            std::vector<std::vector<label>>& faces
+        ) const;
+
+        void writeInfo(Ostream& os, const materialTable& table) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace dem
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
