@@ -147,7 +147,6 @@ struct cubicSpline
         const double q = r*invH;
         if (q >= 2) return 0;
         if (q < 1) return sigma*(-3 + 2.25*q)*invH*invH;
-        if (q <= 0) return -3*sigma*invH*invH;
         const double t = 2 - q;
         return -0.75*sigma*t*t/q*invH*invH;
     }

@@ -712,10 +712,8 @@ void Foam::slurry::particleModels::sph::wallSurfaces
 {
     forAll(walls_, w)
     {
-        const std::size_t nf = faces.size();
         walls_[w].surface(points, faces);
         index.resize(faces.size(), label(w));
-        (void)nf;
     }
 }
 
