@@ -29,7 +29,8 @@ Foam::slurry::wallMotion::wallMotion(const dictionary& wallDict)
     }
     input::checkEntries
     (
-        *d, {"origin", "axis", "omega", "velocity", "integrationInterval"}
+        *d,
+        {"origin", "axis", "omega", "drive", "velocity", "integrationInterval"}
     );
     moving_ = true;
     interval_ = input::readPositiveOrDefault
@@ -50,19 +51,30 @@ Foam::slurry::wallMotion::wallMotion(const dictionary& wallDict)
         }
         axis_ = vec3(a.x(), a.y(), a.z()).normalized();
     }
+    if (d->found("omega") && d->found("drive"))
+    {
+        FatalIOErrorInFunction(*d)
+            << "Dictionary " << d->name() << " gives both 'omega' and"
+            << " 'drive': give one (drive: the speed is set by a controller)"
+            << nl << exit(FatalIOError);
+    }
     if (d->found("omega"))
     {
         omega_ = Function1<scalar>::New("omega", *d);
+    }
+    if (d->found("drive"))
+    {
+        drive_ = wallDrive::named(d->get<word>("drive"));
     }
     if (d->found("velocity"))
     {
         velocity_ = Function1<vector>::New("velocity", *d);
     }
-    if (!omega_ && !velocity_)
+    if (!omega_ && !drive_ && !velocity_)
     {
         FatalIOErrorInFunction(*d)
-            << "Dictionary " << d->name() << " gives neither 'omega' nor"
-            << " 'velocity': a motion needs at least one" << nl
+            << "Dictionary " << d->name() << " gives none of 'omega',"
+            << " 'drive' and 'velocity': a motion needs at least one" << nl
             << exit(FatalIOError);
     }
 }
@@ -84,6 +96,10 @@ Foam::scalar Foam::slurry::wallMotion::integrateOmega
     const scalar t1
 ) const
 {
+    if (drive_)
+    {
+        return drive_->integral(t0, t1);
+    }
     if (!omega_ || t1 <= t0)
     {
         return 0;
@@ -144,6 +160,10 @@ void Foam::slurry::wallMotion::integrals
 
 Foam::scalar Foam::slurry::wallMotion::omega(const scalar t) const
 {
+    if (drive_)
+    {
+        return drive_->omega(t);
+    }
     return omega_ ? omega_->value(t) : 0;
 }
 
@@ -168,7 +188,13 @@ Foam::slurry::wallMotion::pose Foam::slurry::wallMotion::at
     vec3 shift = vec3::Zero();
     integrals(t, angle, shift);
 
-    if (omega_)
+    if (drive_)
+    {
+        p.rotation = Eigen::AngleAxisd(angle, axis_).toRotationMatrix();
+        p.omega = drive_->omega(t)*axis_;
+        p.alpha = drive_->alpha(t)*axis_;
+    }
+    else if (omega_)
     {
         p.rotation = Eigen::AngleAxisd(angle, axis_).toRotationMatrix();
         p.omega = omega_->value(t)*axis_;
@@ -197,6 +223,10 @@ void Foam::slurry::wallMotion::writeInfo(Ostream& os) const
     os  << "moving: origin (" << origin_[0] << ' ' << origin_[1] << ' '
         << origin_[2] << "), axis (" << axis_[0] << ' ' << axis_[1] << ' '
         << axis_[2] << ")";
+    if (drive_)
+    {
+        os  << ", omega from a drive (set while the run goes)";
+    }
     if (omega_)
     {
         os  << ", omega " << omega_->type() << " (omega(0) = "

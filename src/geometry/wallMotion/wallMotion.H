@@ -26,7 +26,9 @@ Description
     the time step and do not depend on the step history.
     (OpenFOAM v1912's Table::integrate fails outside the table and at its
     first point, hence the own quadrature.)  A wall without a motion entry
-    is fixed.
+    is fixed.  Instead of omega, 'drive <name>;' turns the wall with a
+    wallDrive that a controller sets while the run goes (the viscometer's
+    speed schedule); its angle integral is exact.
 
 SourceFiles
     wallMotion.C
@@ -37,6 +39,7 @@ SourceFiles
 #define slurry_wallMotion_H
 
 #include "particleField.H"
+#include "wallDrive.H"
 #include "Function1.H"
 #include "dictionary.H"
 
@@ -59,6 +62,7 @@ class wallMotion
         vec3 origin_;
         vec3 axis_;
         autoPtr<Function1<scalar>> omega_;
+        std::shared_ptr<wallDrive> drive_;
         autoPtr<Function1<vector>> velocity_;
 
         //- Length of the intervals of the angle/displacement quadrature
@@ -126,6 +130,9 @@ public:
         bool moving() const { return moving_; }
         const vec3& origin() const { return origin_; }
         const vec3& axis() const { return axis_; }
+
+        //- The drive turning the wall (null if none)
+        const std::shared_ptr<wallDrive>& drive() const { return drive_; }
 
         //- Angular speed about the axis at time t [rad/s]
         scalar omega(const scalar t) const;

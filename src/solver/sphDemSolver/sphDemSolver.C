@@ -195,6 +195,10 @@ void Foam::slurry::sphDemSolver::loadState()
     {
         runTime_.setDeltaT(state.deltaT, false);
     }
+    if (viscometer_)
+    {
+        viscometer_->restoreState(state.values);
+    }
     for (auto& m : models_)
     {
         m.restoreState(state.values);
@@ -340,6 +344,10 @@ Foam::slurry::sphDemSolver::currentState() const
     for (const particleModel& m : models_)
     {
         m.saveState(state.values);
+    }
+    if (viscometer_)
+    {
+        viscometer_->saveState(state.values);
     }
     return state;
 }
@@ -590,9 +598,17 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         }
     }
 
+    if (viscometerControl::present(runTime_))
+    {
+        viscometer_.reset(new viscometerControl(runTime_, domain_));
+    }
     readSets();
     loadState();
     checkInitialState();
+    if (viscometer_)
+    {
+        viscometer_->start(runTime_.value(), runTime_.timeIndex() == 0);
+    }
 
     for (auto& m : models_)
     {
@@ -622,6 +638,10 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         Info<< "Particle set " << sets_[s]->name().c_str() << ": "
             << sets_[s]->size() << " particles" << nl;
         models_[s].writeInfo(Info);
+    }
+    if (viscometer_)
+    {
+        viscometer_->writeInfo(Info);
     }
     Info<< "Start: t = " << runTime_.value() << ", step "
         << runTime_.timeIndex() << " from " << startFile_ << nl;
@@ -693,6 +713,21 @@ void Foam::slurry::sphDemSolver::evolve()
     }
 
     ++stepsTaken_;
+
+    if (viscometer_)
+    {
+        std::vector<word> names;
+        for (const auto& set : sets_)
+        {
+            names.push_back(set->name());
+        }
+        viscometer_->update(runTime_.value(), dt, models_, names);
+        if (viscometer_->finished())
+        {
+            // The schedule is done: write this state and end the run
+            runTime_.setEndTime(runTime_.value());
+        }
+    }
 
     if (sortInterval_ > 0 && runTime_.timeIndex() % sortInterval_ == 0)
     {

@@ -59,6 +59,7 @@ SourceFiles
 #define slurry_sphDemSolver_H
 
 #include "particleModel.H"
+#include "viscometerControl.H"
 #include "vtkParticleWriter.H"
 #include "hdf5Checkpoint.H"
 #include "IOdictionary.H"
@@ -101,6 +102,9 @@ class sphDemSolver
         PtrList<particleModel> models_;
 
         PtrList<vtkParticleWriter> writers_;
+
+        //- The viscometer's speed schedule (if constant/viscometerProperties)
+        std::unique_ptr<viscometerControl> viscometer_;
 
         //- Checkpoint read at the start
         fileName startFile_;

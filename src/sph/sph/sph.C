@@ -762,4 +762,25 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
 }
 
 
+bool Foam::slurry::particleModels::sph::loadOnWall
+(
+    const word& wallName,
+    vec3& force,
+    vec3& torque
+) const
+{
+    for (label w = 0; w < walls_.size(); ++w)
+    {
+        if (walls_[w].name() == wallName)
+        {
+            const wallLoad& l = loads_[w];
+            force = l.forcePressure + l.forceViscous;
+            torque = l.torquePressure + l.torqueViscous;
+            return true;
+        }
+    }
+    return false;
+}
+
+
 // ************************************************************************* //

@@ -327,6 +327,13 @@ public:
 
         const PtrList<wall>& walls() const { return walls_; }
 
+        bool loadOnWall
+        (
+            const word& wallName,
+            vec3& force,
+            vec3& torque
+        ) const override;
+
         scalar cutoff() const override { return 2*h_; }
         void start() override;
         scalar maxDeltaT() const override;

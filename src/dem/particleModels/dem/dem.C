@@ -694,12 +694,17 @@ void Foam::slurry::particleModels::dem::computeForces
                 l.force += r.force;
                 l.torque += r.torque;
                 l.nContacts += 1;
+                wallLoad& ls = stepLoad_[r.wall];
+                ls.force += r.force;
+                ls.torque += r.torque;
+                ls.nContacts += 1;
             }
         }
     }
     if (dt > 0)
     {
         ++loadSamples_;
+        ++stepSamples_;
     }
 }
 
@@ -935,6 +940,7 @@ Foam::slurry::particleModels::dem::dem
     initialised_(false),
     time_(0),
     loadSamples_(0),
+    stepSamples_(0),
     lastSubSteps_(0),
     nDemSteps_(0)
 {
@@ -960,6 +966,7 @@ Foam::slurry::particleModels::dem::dem
     }
     poseBuild_ = pose_;
     loadSum_.assign(walls_.size(), wallLoad());
+    stepLoad_.assign(walls_.size(), wallLoad());
 
     set_.add<double>("radius", outputAndRestart, 0.0);
     set_.add<std::int64_t>("material", outputAndRestart, -1);
@@ -1039,6 +1046,8 @@ void Foam::slurry::particleModels::dem::evolve
         n = max(label(1), label(std::ceil(dt/stepLimit_ - 1e-9)));
     }
     lastSubSteps_ = n;
+    stepLoad_.assign(walls_.size(), wallLoad());
+    stepSamples_ = 0;
     const scalar h = dt/n;
     for (label s = 0; s < n; ++s)
     {
@@ -1240,6 +1249,27 @@ void Foam::slurry::particleModels::dem::writeInfo(Ostream& os) const
         W->writeInfo(os, table_);
         os  << nl;
     }
+}
+
+
+bool Foam::slurry::particleModels::dem::loadOnWall
+(
+    const word& wallName,
+    vec3& force,
+    vec3& torque
+) const
+{
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+    {
+        if (walls_[w]->name() == wallName)
+        {
+            const double s = stepSamples_ > 0 ? 1.0/stepSamples_ : 0;
+            force = w < stepLoad_.size() ? vec3(s*stepLoad_[w].force) : vec3::Zero();
+            torque = w < stepLoad_.size() ? vec3(s*stepLoad_[w].torque) : vec3::Zero();
+            return true;
+        }
+    }
+    return false;
 }
 
 

@@ -373,6 +373,10 @@ private:
         scalar time_;
         std::vector<wallLoad> loadSum_;
         label loadSamples_;
+
+        //- Load sums over the DEM steps of the last solver step
+        std::vector<wallLoad> stepLoad_;
+        label stepSamples_;
         label lastSubSteps_;
         std::size_t nDemSteps_;
         std::unique_ptr<OFstream> loadFile_;
@@ -476,6 +480,12 @@ public:
         std::vector<particleSet*> stateSets() override;
         void saveState(std::map<std::string, double>& s) const override;
         void restoreState(const std::map<std::string, double>& s) override;
+        bool loadOnWall
+        (
+            const word& wallName,
+            vec3& force,
+            vec3& torque
+        ) const override;
         void wallSurfaces
         (
             std::vector<vec3>& points,

@@ -162,6 +162,20 @@ public:
         virtual void saveState(std::map<std::string, double>&) const {}
         virtual void restoreState(const std::map<std::string, double>&) {}
 
+        //- Force [N] and torque [N m] of the set on its wall of this name,
+        //  averaged over the last step (torque about the wall's moving
+        //  rotation origin); false if the model has no such wall.  In 2D
+        //  both are per unit depth.
+        virtual bool loadOnWall
+        (
+            const word& wallName,
+            vec3& force,
+            vec3& torque
+        ) const
+        {
+            return false;
+        }
+
         //- Surfaces of the model's walls (reference frame) for VTK output;
         //  index labels the wall of each face
         virtual void wallSurfaces

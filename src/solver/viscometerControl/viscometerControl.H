@@ -1,0 +1,187 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::viscometerControl
+
+Description
+    The speed schedule of the virtual coaxial-cylinder viscometer, run by
+    the solver when the case has constant/viscometerProperties: the bob
+    (the walls whose motion is 'drive <bobWall>;') is ramped to each speed
+    of 'speeds' in turn over 'rampTime'; after the ramp the bob torque is
+    watched until it is steady (steadyStateDetector: window means whose
+    remaining drift is below 'tolerance'), its steady value is recorded,
+    and the next speed begins.  After the last speed the run writes and
+    ends.  A speed that is not steady after 'maxTime' is recorded with
+    steady = 0 and a warning.
+
+    The bob torque is the sum over the particle models (SPH pressure and
+    viscous loads, DEM contacts) of the torque about the bob axis (z
+    through the origin), with the sign of the torque that turns the bob,
+    scaled to the whole bob of immersed length 'length':
+      - annulus2D: the 2D torque per metre of depth times length,
+      - slab3D: times length over the periodic depth of the domain,
+      - cupAndBob3D: as computed.
+
+    Writes
+      - postProcessing/viscometer/<startTime>/torque.dat: every step,
+        time, speed index, target rpm, omega(t), bob torque, and the part
+        of each particle set;
+      - postProcessing/viscometer/<startTime>/steadyTorque.dat: one row per
+        recorded speed (rpm, omega, torque, torqueStd, tStart, tEnd,
+        steady), rewritten at each record, the input of flowCurve.
+    Its state (speed index, partial window sums, drive knots, records) is
+    in the checkpoints: a restart continues the schedule exactly.
+
+Usage
+    constant/viscometerProperties (entries read here; viscometerSetup and
+    flowCurve read the geometry entries too):
+    \verbatim
+        scene        annulus2D;   // annulus2D slab3D cupAndBob3D
+        innerRadius  0.01333;     // bob [m]
+        outerRadius  0.014459;    // cup [m]
+        length       0.04;        // immersed bob length [m]
+        speeds       (3.5 6.76 13.05 25.2 48.7 94 181.5 350);   // [rpm]
+        rampTime     0.005;       // [s]
+        bobWall      bob;         // wall (and drive) name, default bob
+        steadyState
+        {
+            window      0.005;    // [s]
+            tolerance   0.005;    // relative remaining drift
+            maxTime     0.5;      // [s] per speed after the ramp
+        }
+    \endverbatim
+
+SourceFiles
+    viscometerControl.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_viscometerControl_H
+#define slurry_viscometerControl_H
+
+#include "particleModel.H"
+#include "steadyStateDetector.H"
+#include "wallDrive.H"
+#include "domainBox.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+
+#include <memory>
+
+namespace Foam
+{
+namespace slurry
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class viscometerControl Declaration
+\*---------------------------------------------------------------------------*/
+
+class viscometerControl
+{
+public:
+
+    //- The steady result of one speed
+    struct record
+    {
+        scalar rpm;
+        scalar omega;
+        scalar torque;
+        scalar torqueStd;
+        scalar tStart;
+        scalar tEnd;
+        bool steady;
+    };
+
+
+private:
+
+    // Private data
+
+        const Time& runTime_;
+        IOdictionary dict_;
+
+        word scene_;
+        scalar innerRadius_;
+        scalar outerRadius_;
+        scalar length_;
+        std::vector<scalar> rpm_;
+        scalar rampTime_;
+        word bobWall_;
+        scalar maxTime_;
+
+        //- Whole-bob torque per torque of the models
+        scalar torqueScale_;
+
+        std::shared_ptr<wallDrive> drive_;
+        steadyStateDetector detector_;
+
+        //- Index of the speed being measured (size of rpm_: done)
+        label stage_;
+
+        //- Time the ramp of the current speed began
+        scalar stageStart_;
+
+        std::vector<record> records_;
+
+        std::unique_ptr<OFstream> torqueFile_;
+
+
+    // Private member functions
+
+        static scalar radPerSecond(const scalar rpm);
+
+        void beginStage(const scalar t);
+
+        fileName outputDir() const;
+
+        void writeRecords() const;
+
+
+public:
+
+    // Constructors
+
+        //- Read constant/viscometerProperties
+        viscometerControl(const Time& runTime, const domainBox& domain);
+
+
+    // Member functions
+
+        //- True if the case has constant/viscometerProperties
+        static bool present(const Time& runTime);
+
+        //- Begin the schedule on a fresh start (a restart restored it)
+        void start(const scalar t, const bool freshStart);
+
+        //- After the step that ended at t (of length dt): sample the bob
+        //  torque, record a steady speed, begin the next
+        void update
+        (
+            const scalar t,
+            const scalar dt,
+            const PtrList<particleModel>& models,
+            const std::vector<word>& setNames
+        );
+
+        //- Every speed is recorded
+        bool finished() const { return stage_ >= label(rpm_.size()); }
+
+        const std::vector<record>& records() const { return records_; }
+
+        void saveState(std::map<std::string, double>& s) const;
+        void restoreState(const std::map<std::string, double>& s);
+
+        void writeInfo(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,116 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "flowCurveSettings.H"
+#include "inputChecks.H"
+#include "IOstreams.H"
+
+#include <limits>
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::slurry::viscometer::flowCurveSettings
+Foam::slurry::viscometer::readFlowCurveSettings(const dictionary& dict)
+{
+    flowCurveSettings s;
+
+    couetteGeometry& g = s.geometry;
+    g.innerRadius = input::readPositive(dict, "innerRadius", "bob radius [m]");
+    g.outerRadius = input::readPositive(dict, "outerRadius", "cup radius [m]");
+    g.length =
+        input::readPositive(dict, "length", "immersed bob length [m]");
+    if (!(g.outerRadius > g.innerRadius))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries 'innerRadius' " << g.innerRadius
+            << " and 'outerRadius' " << g.outerRadius
+            << " in dictionary " << dict.name()
+            << ": the cup radius outerRadius must be > the bob radius"
+            << " innerRadius" << nl << exit(FatalIOError);
+    }
+
+    s.shearRate = shearRateMethod::krieger;
+    s.shearRateDefaulted = true;
+    s.hasReference = false;
+    s.referenceK = std::numeric_limits<double>::quiet_NaN();
+    s.referenceN = std::numeric_limits<double>::quiet_NaN();
+
+    const entry* fcEntry = dict.findEntry("flowCurve", keyType::LITERAL);
+    if (!fcEntry)
+    {
+        return s;
+    }
+    if (!fcEntry->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'flowCurve' in dictionary " << dict.name()
+            << " must be a sub-dictionary { shearRate ...; reference"
+            << " { K ...; n ...; } }" << nl << exit(FatalIOError);
+    }
+    const dictionary& fc = fcEntry->dict();
+    input::checkEntries(fc, {"shearRate", "reference"});
+
+    if (fc.found("shearRate", keyType::LITERAL))
+    {
+        const word method =
+            input::readChoice(fc, "shearRate", {"krieger", "newtonian"});
+        s.shearRate =
+            method == "newtonian"
+          ? shearRateMethod::newtonian
+          : shearRateMethod::krieger;
+        s.shearRateDefaulted = false;
+    }
+
+    if (fc.found("reference", keyType::LITERAL))
+    {
+        const dictionary* ref = fc.findDict("reference", keyType::LITERAL);
+        if (!ref)
+        {
+            FatalIOErrorInFunction(fc)
+                << "Entry 'reference' in dictionary " << fc.name()
+                << " must be a sub-dictionary { K ...; n ...; }" << nl
+                << exit(FatalIOError);
+        }
+        input::checkEntries(*ref, {"K", "n"});
+        s.referenceK = input::readPositive
+        (
+            *ref, "K", "reference consistency index [Pa s^n]"
+        );
+        s.referenceN = input::readPositive
+        (
+            *ref, "n", "reference flow behaviour index [-]"
+        );
+        s.hasReference = true;
+    }
+
+    return s;
+}
+
+
+void Foam::slurry::viscometer::writeInfo
+(
+    Ostream& os,
+    const flowCurveSettings& s
+)
+{
+    const couetteGeometry& g = s.geometry;
+    os  << "    innerRadius  " << g.innerRadius << " m" << nl
+        << "    outerRadius  " << g.outerRadius << " m"
+        << " (delta = Ro/Ri = " << g.delta() << ")" << nl
+        << "    length       " << g.length << " m" << nl
+        << "    shearRate    " << shearRateMethodName(s.shearRate).c_str()
+        << (s.shearRateDefaulted ? " (default)" : "") << nl;
+    if (s.hasReference)
+    {
+        os  << "    reference    K " << s.referenceK << " Pa s^n, n "
+            << s.referenceN << nl;
+    }
+    else
+    {
+        os  << "    reference    none" << nl;
+    }
+}
+
+
+// ************************************************************************* //
