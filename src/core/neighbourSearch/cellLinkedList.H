@@ -133,10 +133,67 @@ public:
             const vec3* x,
             Visitor&& f
         ) const;
+
+        //- Call f(j, d, r2) for every binned particle j with |d| < cutoff
+        //  of the point p, d = p - x_j (minimum image): a query from
+        //  another set (p inside the domain, wrapped)
+        template<class Visitor>
+        void forNeighboursOfPoint
+        (
+            const vec3& p,
+            const vec3* x,
+            Visitor&& f
+        ) const;
 };
 
 
 // * * * * * * * * * * * * * * * Template definitions  * * * * * * * * * * * //
+
+template<class Visitor>
+void cellLinkedList::forNeighboursOfPoint
+(
+    const vec3& p,
+    const vec3* x,
+    Visitor&& f
+) const
+{
+    const double rc2 = cutoff_*cutoff_;
+    const bool anyFold = fold_[0] || fold_[1] || fold_[2];
+    const vec3& L = domain_.length();
+
+    const std::int64_t c = cellIndex(p);
+    for (std::size_t s = stencilStart_[c]; s < stencilStart_[c + 1]; ++s)
+    {
+        const stencilCell& sc = stencil_[s];
+        const vec3 xs = p - sc.shift;
+        for
+        (
+            std::size_t k = cellStart_[sc.cell];
+            k < cellStart_[sc.cell + 1];
+            ++k
+        )
+        {
+            const std::size_t j = sorted_[k];
+            vec3 d = xs - x[j];
+            if (anyFold)
+            {
+                for (int a = 0; a < 3; ++a)
+                {
+                    if (fold_[a])
+                    {
+                        d[a] -= L[a]*std::nearbyint(d[a]/L[a]);
+                    }
+                }
+            }
+            const double r2 = d.squaredNorm();
+            if (r2 < rc2)
+            {
+                f(j, d, r2);
+            }
+        }
+    }
+}
+
 
 template<class Visitor>
 void cellLinkedList::forNeighbours

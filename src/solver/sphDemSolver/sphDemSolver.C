@@ -556,7 +556,8 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     checkSeconds_(0),
     sortSeconds_(0),
     writeSeconds_(0),
-    backupSeconds_(0)
+    backupSeconds_(0),
+    solidsIndex_(-1)
 {
     input::checkEntries
     (
@@ -603,6 +604,22 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         viscometer_.reset(new viscometerControl(runTime_, domain_));
     }
     readSets();
+    if (sphDemCoupling::present(runTime_))
+    {
+        coupling_.reset(new sphDemCoupling(runTime_, domain_, sets_));
+    }
+    for (label s = 0; s < nSets(); ++s)
+    {
+        if (coupling_ && sets_[s].get() == &coupling_->solids())
+        {
+            solidsIndex_ = s;
+            stepOrder_.insert(stepOrder_.begin(), s);
+        }
+        else
+        {
+            stepOrder_.push_back(s);
+        }
+    }
     loadState();
     checkInitialState();
     if (viscometer_)
@@ -610,9 +627,15 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         viscometer_->start(runTime_.value(), runTime_.timeIndex() == 0);
     }
 
-    for (auto& m : models_)
+    // The solids first: a coupling needs their radii for the fluid
+    // fraction that the liquid starts with
+    for (const label s : stepOrder_)
     {
-        m.start();
+        models_[s].start();
+        if (coupling_ && s == solidsIndex_)
+        {
+            coupling_->start(runTime_.timeIndex() == 0);
+        }
     }
 
     lastGood_.reserve(sets_.size());
@@ -642,6 +665,10 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     if (viscometer_)
     {
         viscometer_->writeInfo(Info);
+    }
+    if (coupling_)
+    {
+        coupling_->writeInfo(Info);
     }
     Info<< "Start: t = " << runTime_.value() << ", step "
         << runTime_.timeIndex() << " from " << startFile_ << nl;
@@ -697,11 +724,22 @@ void Foam::slurry::sphDemSolver::evolve()
     ++runTime_;
     const scalar dt = runTime_.deltaTValue();
 
-    for (label s = 0; s < nSets(); ++s)
+    // With a coupling: the fluid forces on the solids from the state at
+    // the start of the step, the solids' step, their reaction on the
+    // liquid, then the liquid's step
+    if (coupling_)
+    {
+        coupling_->beforeStep();
+    }
+    for (const label s : stepOrder_)
     {
         t0 = clock::now();
         models_[s].evolve(tOld, dt);
         modelSeconds_[s] += secondsSince(t0);
+        if (coupling_ && s == solidsIndex_)
+        {
+            coupling_->afterSolids();
+        }
     }
 
     t0 = clock::now();
@@ -809,6 +847,10 @@ void Foam::slurry::sphDemSolver::writeSummary() const
           + std::string(models_[s].type()) + ")",
             modelSeconds_[s]
         );
+    }
+    if (coupling_)
+    {
+        line("coupling", coupling_->seconds());
     }
     line("stability checks", checkSeconds_);
     line("last-good backup", backupSeconds_);

@@ -60,6 +60,7 @@ SourceFiles
 
 #include "particleModel.H"
 #include "viscometerControl.H"
+#include "sphDemCoupling.H"
 #include "vtkParticleWriter.H"
 #include "hdf5Checkpoint.H"
 #include "IOdictionary.H"
@@ -105,6 +106,13 @@ class sphDemSolver
 
         //- The viscometer's speed schedule (if constant/viscometerProperties)
         std::unique_ptr<viscometerControl> viscometer_;
+
+        //- SPH-DEM coupling (if constant/couplingProperties asks for one)
+        std::unique_ptr<sphDemCoupling> coupling_;
+
+        //- Order of the models' steps: with a coupling the solids first
+        std::vector<label> stepOrder_;
+        label solidsIndex_;
 
         //- Checkpoint read at the start
         fileName startFile_;

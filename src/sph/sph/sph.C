@@ -64,9 +64,19 @@ void Foam::slurry::particleModels::sph::readSettings()
             "speedOfSound", "referenceVelocity", "backgroundPressure",
             "viscousTerm", "shearRateCorrection", "densityDiffusion",
             "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
-            "walls", "viscousCalibration", "wallVelocity"
+            "walls", "viscousCalibration", "wallVelocity",
+            "hydrostaticSurface"
         }
     );
+    hydrostatic_ = d.found("hydrostaticSurface");
+    if (hydrostatic_)
+    {
+        const vector xs = input::readVector
+        (
+            d, "hydrostaticSurface", "a point of the free surface [m]"
+        );
+        surface_ = vec3(xs.x(), xs.y(), xs.z());
+    }
 
     wordList kernelNames;
     for (const std::string& n : kernels::names())
@@ -411,6 +421,8 @@ Foam::slurry::particleModels::sph::sph
     sphDict_(caseDict(context.runTime, "sphProperties")),
     rheologyDict_(caseDict(context.runTime, "rheologyProperties")),
     dim_(context.domain.dimension()),
+    hydrostatic_(false),
+    surface_(vec3::Zero()),
     initialised_(false),
     time_(0),
     nEvaluations_(0)
@@ -481,6 +493,24 @@ void Foam::slurry::particleModels::sph::start()
             << 100*volumeError << " %: is particleSpacing in"
             << " constant/sphProperties the spacing of system/fillDict?"
             << endl;
+    }
+
+    // A fresh start in hydrostatic equilibrium: p = rho0 g.(x - x_s)
+    // (superficial density eps rho with a coupling)
+    if (!initialised_ && hydrostatic_)
+    {
+        const vec3* x = set_.position();
+        double* rho = set_.get<double>("density").begin();
+        const double* eps =
+            set_.found("fluidFraction")
+          ? set_.get<double>("fluidFraction").begin()
+          : nullptr;
+        const vec3& g = context_.gravity;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double p = eos_.rho0*g.dot(x[i] - surface_);
+            rho[i] = eos_.density(p + eos_.pBackground)*(eps ? eps[i] : 1.0);
+        }
     }
 
     // Viscosity of a Newtonian liquid is set once
@@ -565,11 +595,23 @@ void Foam::slurry::particleModels::sph::evolve
     vEval_.resize(n);
     rhoEval_.resize(n);
 
+    // The particles' reaction of a coupling, held over the step and given
+    // half in each kick, so the liquid gets exactly the step's impulse
+    const vec3* fc =
+        set_.found("couplingForce")
+      ? set_.get<vec3>("couplingForce").begin()
+      : nullptr;
+    const double* m = set_.get<double>("mass").begin();
+
     // Kick (half step) and drift; predicted end-of-step velocity and
     // density for the force evaluation
     #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (fc)
+        {
+            v[i] += (half/m[i])*fc[i];
+        }
         v[i] += half*a[i];
         rho[i] += half*drho[i];
         x[i] += dt*v[i];
@@ -585,6 +627,10 @@ void Foam::slurry::particleModels::sph::evolve
     #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (fc)
+        {
+            v[i] += (half/m[i])*fc[i];
+        }
         v[i] += half*a[i];
         rho[i] += half*drho[i];
     }
@@ -601,6 +647,10 @@ std::string Foam::slurry::particleModels::sph::check() const
     const std::size_t n = set_.size();
     const vec3* x = set_.position();
     const double* rho = set_.get<double>("density").begin();
+    const double* eps =
+        set_.found("fluidFraction")
+      ? set_.get<double>("fluidFraction").begin()
+      : nullptr;
     const double lo = eos_.rho0*(1 - maxDensityVariation_);
     const double hi = eos_.rho0*(1 + maxDensityVariation_);
 
@@ -608,7 +658,8 @@ std::string Foam::slurry::particleModels::sph::check() const
     #pragma omp parallel for reduction(min:bad) schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (!(rho[i] >= lo && rho[i] <= hi))
+        const double r = eps ? rho[i]/eps[i] : rho[i];
+        if (!(r >= lo && r <= hi))
         {
             bad = std::min(bad, i);
         }

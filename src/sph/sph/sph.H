@@ -199,6 +199,10 @@ private:
         scalar wallDepth_;
         label loadInterval_;
 
+        //- Fresh start in hydrostatic equilibrium below a surface point
+        bool hydrostatic_;
+        vec3 surface_;
+
         autoPtr<rheologyModel> rheology_;
         PtrList<wall> walls_;
 

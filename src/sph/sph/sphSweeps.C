@@ -184,11 +184,17 @@ void Foam::slurry::particleModels::sph::wallPass
     const vec3 g = context_.gravity;
 
     // Fluid pressure from the densities being evaluated
+    // (with a coupling the density is the superficial one, eps rho, and
+    // the equation of state takes the liquid's own, rho)
     double* P = set_.get<double>("pressure").begin();
+    const double* eps =
+        set_.found("fluidFraction")
+      ? set_.get<double>("fluidFraction").begin()
+      : nullptr;
     #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
     for (std::size_t i = 0; i < nF; ++i)
     {
-        P[i] = eos_.pressure(rhoF[i]);
+        P[i] = eos_.pressure(eps ? rhoF[i]/eps[i] : rhoF[i]);
     }
 
     #pragma omp parallel for schedule(static) if(nW >= parallelThreshold)

@@ -656,12 +656,48 @@ void Foam::slurry::particleModels::dem::resetForces()
 {
     const std::size_t n = set_.size();
     const vec3 g = context_.gravity;
+    const fluidLoad fl = fluidLoads();
+    const vec3* v = set_.velocity();
     sums_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         sums_[i].F = mass_[i]*g;
         sums_[i].T.setZero();
+        if (fl.beta)
+        {
+            // (the fluid force of the last step, which the next kick uses)
+            sums_[i].F += fl.last[i];
+        }
+        else if (fl.held)
+        {
+            sums_[i].F += fl.held[i];
+        }
     }
+}
+
+
+Foam::slurry::particleModels::dem::fluidLoad
+Foam::slurry::particleModels::dem::fluidLoads()
+{
+    fluidLoad fl;
+    if (set_.found("fluidForce"))
+    {
+        fl.held = set_.get<vec3>("fluidForce").begin();
+    }
+    if
+    (
+        set_.found("dragCoefficient")
+     && set_.found("fluidVelocity")
+     && set_.found("dragForce")
+     && set_.found("fluidForceLast")
+    )
+    {
+        fl.beta = set_.get<double>("dragCoefficient").begin();
+        fl.fluidVelocity = set_.get<vec3>("fluidVelocity").begin();
+        fl.meanDrag = set_.get<vec3>("dragForce").begin();
+        fl.last = set_.get<vec3>("fluidForceLast").begin();
+    }
+    return fl;
 }
 
 
@@ -729,7 +765,11 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
     sums_.resize(n);
     bodyLoad* sum = sums_.data();
 
+    // Fluid forces of a coupling, held over the step (absent: none)
+    const fluidLoad fl = fluidLoads();
+
     // First half kick and drift; the force sums start again from gravity
+    // and the fluid forces
     double maxDisp2 = 0;
     #pragma omp parallel for schedule(static) reduction(max:maxDisp2) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
@@ -738,6 +778,27 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
         w[i] += (hh*iI[i])*T[i];
         sum[i].F = m[i]*g;
         sum[i].T.setZero();
+        if (fl.beta)
+        {
+            // Fluid force: the held part and the drag with the half-step
+            // velocity.  Each DEM force acts half a step in the kick at
+            // the end of its step and half in the kick at the start of
+            // the next, so the impulse of the solver step is the sum of
+            // the half-step kicks of the previous and the new force; its
+            // mean ('dragForce') is what the fluid gets back, exactly
+            vec3 f = fl.beta[i]*(fl.fluidVelocity[i] - v[i]);
+            if (fl.held)
+            {
+                f += fl.held[i];
+            }
+            sum[i].F += f;
+            fl.meanDrag[i] += dragWeight_*(fl.last[i] + f);
+            fl.last[i] = f;
+        }
+        else if (fl.held)
+        {
+            sum[i].F += fl.held[i];
+        }
         x[i] += h*v[i];
         vec3 d = x[i] - xb[i];
         if (periodic)
@@ -941,6 +1002,7 @@ Foam::slurry::particleModels::dem::dem
     time_(0),
     loadSamples_(0),
     stepSamples_(0),
+    dragWeight_(1),
     lastSubSteps_(0),
     nDemSteps_(0)
 {
@@ -1043,9 +1105,29 @@ void Foam::slurry::particleModels::dem::evolve
     label n = subSteps_;
     if (n <= 0)
     {
-        n = max(label(1), label(std::ceil(dt/stepLimit_ - 1e-9)));
+        // The contact limit, and half the drag relaxation time m/beta of
+        // the fastest-relaxing particle (explicit drag is stable below 2)
+        double limit = stepLimit_;
+        const fluidLoad fl = fluidLoads();
+        if (fl.beta)
+        {
+            for (std::size_t i = 0; i < set_.size(); ++i)
+            {
+                if (fl.beta[i] > 0)
+                {
+                    limit = std::min(limit, 0.5*mass_[i]/fl.beta[i]);
+                }
+            }
+        }
+        n = max(label(1), label(std::ceil(dt/limit - 1e-9)));
     }
     lastSubSteps_ = n;
+    dragWeight_ = 0.5/n;
+    if (set_.found("dragForce"))
+    {
+        auto& meanDrag = set_.get<vec3>("dragForce");
+        std::fill(meanDrag.begin(), meanDrag.begin() + set_.size(), vec3::Zero());
+    }
     stepLoad_.assign(walls_.size(), wallLoad());
     stepSamples_ = 0;
     const scalar h = dt/n;

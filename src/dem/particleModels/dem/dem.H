@@ -192,6 +192,23 @@ public:
         double nContacts = 0;
     };
 
+    //- Fields of a fluid coupling on the set (null: absent): a force
+    //  held over the step ('fluidForce' [N]: pressure gradient), and a
+    //  drag beta (u_f - v) with beta ('dragCoefficient' [kg/s]) and u_f
+    //  ('fluidVelocity' [m/s]) held, evaluated with the particle's
+    //  velocity at every DEM step; the impulse of these fluid forces in
+    //  the solver step, over its length, goes to 'dragForce' [N] for the
+    //  fluid's reaction; 'fluidForceLast' keeps the fluid force of the
+    //  last DEM step (its second half-kick falls in the next step)
+    struct fluidLoad
+    {
+        const vec3* held = nullptr;
+        const double* beta = nullptr;
+        const vec3* fluidVelocity = nullptr;
+        vec3* meanDrag = nullptr;
+        vec3* last = nullptr;
+    };
+
     //- A wall (or one triangle of it) near a particle
     struct wallCandidate
     {
@@ -377,6 +394,9 @@ private:
         //- Load sums over the DEM steps of the last solver step
         std::vector<wallLoad> stepLoad_;
         label stepSamples_;
+
+        //- Weight of one DEM step in the step's mean drag (1/substeps)
+        double dragWeight_;
         label lastSubSteps_;
         std::size_t nDemSteps_;
         std::unique_ptr<OFstream> loadFile_;
@@ -421,6 +441,9 @@ private:
         int nThreads() const;
 
         //- Gravity as the force, no torque: the start of a force sum
+        //- The coupling's fields on the set
+        fluidLoad fluidLoads();
+
         void resetForces();
 
         //- Overlap ratio of the deepest contact (pair or wall) and its

@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::dragModels::Stokes
+
+Description
+    Stokes drag of a single sphere, for tests and analytic checks:
+    \f[
+        \mathbf{F} = 3 \pi \mu d\, \mathbf{u}_r, \qquad \beta = 3 \pi \mu d
+    \f]
+    with u_r = u_f - u_p the slip.  No fluid-fraction correction: eps and
+    rhoF are ignored (but still checked by the checked calls).  Valid for a
+    single sphere at Re below about 0.1 only; for a non-Newtonian carrier
+    mu is the local apparent viscosity.
+
+    Reference:
+    \verbatim
+        Stokes, G. G. (1851). On the effect of the internal friction of
+        fluids on the motion of pendulums. Trans. Camb. Phil. Soc. 9, 8.
+    \endverbatim
+
+Usage
+    In constant/couplingProperties:
+    \verbatim
+        dragModel       Stokes;
+    \endverbatim
+    No coefficients: a 'StokesCoeffs' sub-dictionary, if present, must be
+    empty.
+
+SourceFiles
+    StokesDragFormula.H
+    StokesDrag.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_dragModels_Stokes_H
+#define slurry_dragModels_Stokes_H
+
+#include "dragModel.H"
+#include "StokesDragFormula.H"
+
+namespace Foam
+{
+namespace slurry
+{
+namespace dragModels
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class Stokes Declaration
+\*---------------------------------------------------------------------------*/
+
+class Stokes final
+:
+    public dragModel
+{
+    // Private data
+
+        StokesFormula formula_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("Stokes");
+
+
+    // Constructors
+
+        //- Construct from the contents of couplingProperties
+        explicit Stokes(const dictionary& dict);
+
+
+    // Member functions
+
+        double betaNoCheck
+        (
+            const double d,
+            const double eps,
+            const double rhoF,
+            const double mu,
+            const double magUr
+        ) const override;
+
+        void betaSweep(const dragSweepInputs& in, double* beta) const override;
+
+        void forceSweep(const dragSweepInputs& in, vec3* F) const override;
+
+        void writeInfo(Ostream& os) const override;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace dragModels
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
