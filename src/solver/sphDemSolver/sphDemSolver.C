@@ -754,12 +754,12 @@ void Foam::slurry::sphDemSolver::evolve()
 
     if (viscometer_)
     {
-        std::vector<word> names;
+        std::vector<const particleSet*> sets;
         for (const auto& set : sets_)
         {
-            names.push_back(set->name());
+            sets.push_back(set.get());
         }
-        viscometer_->update(runTime_.value(), dt, models_, names);
+        viscometer_->update(runTime_.value(), dt, models_, sets);
         if (viscometer_->finished())
         {
             // The schedule is done: write this state and end the run

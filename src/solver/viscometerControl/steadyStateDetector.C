@@ -23,7 +23,8 @@ Foam::slurry::steadyStateDetector::steadyStateDetector
     lastStd_(0),
     drift_(GREAT),
     steady_(false),
-    nWindows_(0)
+    nWindows_(0),
+    passes_(0)
 {
     if (!(window > 0) || !(tolerance > 0))
     {
@@ -44,6 +45,20 @@ void Foam::slurry::steadyStateDetector::reset()
     drift_ = GREAT;
     steady_ = false;
     nWindows_ = 0;
+    passes_ = 0;
+}
+
+
+void Foam::slurry::steadyStateDetector::reset(const scalar window)
+{
+    if (!(window > 0))
+    {
+        FatalErrorInFunction
+            << "Window " << window << " must be positive" << nl
+            << exit(FatalError);
+    }
+    window_ = window;
+    reset();
 }
 
 
@@ -60,6 +75,7 @@ void Foam::slurry::steadyStateDetector::test()
     const std::size_t k = means_.size();
     if (k < 3)
     {
+        passes_ = 0;
         return;
     }
     const scalar m3 = means_[k - 1];
@@ -89,8 +105,10 @@ void Foam::slurry::steadyStateDetector::test()
         }
     }
     drift_ = tail/level;
-    steady_ =
+    const bool pass =
         std::abs(d2) <= tolerance_*level && tail <= tolerance_*level;
+    passes_ = pass ? passes_ + 1 : 0;
+    steady_ = (passes_ >= 2);
 }
 
 
@@ -134,6 +152,8 @@ void Foam::slurry::steadyStateDetector::saveState
     s[prefix + ".drift"] = drift_;
     s[prefix + ".steady"] = steady_;
     s[prefix + ".nWindows"] = nWindows_;
+    s[prefix + ".passes"] = passes_;
+    s[prefix + ".window"] = window_;
     s[prefix + ".nMeans"] = double(means_.size());
     for (std::size_t k = 0; k < means_.size(); ++k)
     {
@@ -159,6 +179,8 @@ void Foam::slurry::steadyStateDetector::restoreState
     drift_ = s.at(prefix + ".drift");
     steady_ = s.at(prefix + ".steady") != 0;
     nWindows_ = label(s.at(prefix + ".nWindows"));
+    passes_ = label(s.at(prefix + ".passes"));
+    window_ = s.at(prefix + ".window");
     means_.clear();
     const std::size_t n = std::size_t(s.at(prefix + ".nMeans"));
     for (std::size_t k = 0; k < n; ++k)

@@ -24,11 +24,13 @@ Description
     where epsilon is the tolerance.  When r <= 0 (the differences change
     sign: fluctuation about a level) the tail is taken as |d2|; when
     r >= 1 (no sign of convergence) the signal is steady only if both
-    differences are below epsilon/4 (a noise floor).  So a window shorter
-    than the relaxation time does not stop the measurement early, and
-    the wait ends as soon as the remaining drift is below the tolerance.
-    The steady value is m3, the mean of the last window; the spread is
-    the standard deviation of the samples in that window.
+    differences are below epsilon/4 (a noise floor).  The test must pass
+    at two windows in a row, so one sign change of the differences by
+    noise does not end the wait; the window should not be much shorter
+    than the relaxation time (viscometerControl sets it from the gap's
+    viscous time), or noise can hide a slow drift.  The steady value is
+    m3, the mean of the last window; the spread is the standard deviation
+    of the samples in that window.
 
 SourceFiles
     steadyStateDetector.C
@@ -78,6 +80,9 @@ class steadyStateDetector
 
         label nWindows_;
 
+        //- Consecutive windows that passed the test
+        label passes_;
+
 
     // Private member functions
 
@@ -96,6 +101,9 @@ public:
 
         //- Start over (a new speed)
         void reset();
+
+        //- Start over with another window length
+        void reset(const scalar window);
 
         //- Add the value x held over a step of length dt; true when a
         //  window closes and the signal is steady

@@ -19,7 +19,8 @@ Foam::scalar Foam::slurry::viscometerControl::radPerSecond(const scalar rpm)
 void Foam::slurry::viscometerControl::beginStage(const scalar t)
 {
     stageStart_ = t;
-    detector_.reset();
+    windowSet_ = false;
+    detector_.reset(minWindow_);
     if (!finished())
     {
         drive_->rampTo(t, radPerSecond(rpm_[stage_]), rampTime_);
@@ -55,6 +56,37 @@ void Foam::slurry::viscometerControl::writeRecords() const
             << r.torqueStd << ' ' << r.tStart << ' ' << r.tEnd << ' '
             << (r.steady ? 1 : 0) << nl;
     }
+}
+
+
+Foam::scalar Foam::slurry::viscometerControl::relaxationTime
+(
+    const scalar torque,
+    const scalar rho
+) const
+{
+    // The flow index from the last two speeds; before them 0.3, the low
+    // end of the slurries' range (a longer wait, never a short one)
+    scalar n = 0.3;
+    const std::size_t k = records_.size();
+    if (k >= 2 && records_[k - 1].torque > 0 && records_[k - 2].torque > 0)
+    {
+        n = std::log(records_[k - 1].torque/records_[k - 2].torque)
+           /std::log(records_[k - 1].omega/records_[k - 2].omega);
+        n = min(max(n, scalar(0.1)), scalar(1));
+    }
+    // Apparent viscosity at the bob with the power-law (Krieger) rate
+    const scalar pi = constant::mathematical::pi;
+    const scalar delta = outerRadius_/innerRadius_;
+    const scalar omega = radPerSecond(rpm_[stage_]);
+    const scalar tauBob = torque/(2*pi*length_*sqr(innerRadius_));
+    const scalar gammaDot = 2*omega/(n*(1 - std::pow(delta, -2/n)));
+    const scalar mu = tauBob/gammaDot;
+    if (!(mu > 0) || !(rho > 0))
+    {
+        return 0;
+    }
+    return rho*sqr(outerRadius_ - innerRadius_)/(sqr(pi)*n*mu);
 }
 
 
@@ -94,14 +126,17 @@ Foam::slurry::viscometerControl::viscometerControl
     ),
     bobWall_(dict_.getOrDefault<word>("bobWall", "bob")),
     maxTime_(GREAT),
+    minWindow_(0.002),
+    windowFactor_(0.5),
+    windowSet_(false),
     torqueScale_(1),
     drive_(wallDrive::named(bobWall_)),
     detector_
     (
         input::readPositiveOrDefault
         (
-            input::subDict(dict_, "steadyState"), "window", 0.005,
-            "averaging window [s]"
+            input::subDict(dict_, "steadyState"), "window", 0.002,
+            "shortest averaging window [s]"
         ),
         input::readPositiveOrDefault
         (
@@ -118,14 +153,24 @@ Foam::slurry::viscometerControl::viscometerControl
         {
             "scene", "innerRadius", "outerRadius", "length", "bottomGap",
             "speeds", "rampTime", "resolution", "bobWall", "steadyState",
-            "solidsMassFraction", "slabThickness", "flowCurve"
+            "solidsMassFraction", "solidsSet", "wallMaterial", "slabThickness",
+            "flowCurve"
         }
     );
     const dictionary& steady = input::subDict(dict_, "steadyState");
-    input::checkEntries(steady, {"window", "tolerance", "maxTime"});
+    input::checkEntries
+    (
+        steady, {"window", "windowFactor", "tolerance", "maxTime"}
+    );
     maxTime_ = input::readPositiveOrDefault
     (
         steady, "maxTime", 1.0, "longest wait per speed [s]"
+    );
+    minWindow_ = detector_.window();
+    windowFactor_ = input::readPositiveOrDefault
+    (
+        steady, "windowFactor", 0.5,
+        "averaging window over the viscous relaxation time [-]"
     );
 
     if (!(outerRadius_ > innerRadius_))
@@ -227,7 +272,7 @@ void Foam::slurry::viscometerControl::update
     const scalar t,
     const scalar dt,
     const PtrList<particleModel>& models,
-    const std::vector<word>& setNames
+    const std::vector<const particleSet*>& sets
 )
 {
     // Torque about z that turns the bob: minus that of the particles
@@ -252,9 +297,9 @@ void Foam::slurry::viscometerControl::update
         os  << "# Bob torque [N m] of the whole bob (scene " << scene_
             << ", length " << length_ << " m), the torque that turns it"
             << nl << "# Time speed rpm omega[rad/s] torque";
-        for (const word& n : setNames)
+        for (const particleSet* set : sets)
         {
-            os  << ' ' << n;
+            os  << ' ' << set->name().c_str();
         }
         os  << endl;
         os.precision(10);
@@ -281,6 +326,34 @@ void Foam::slurry::viscometerControl::update
         return;
     }
     const bool steady = detector_.add(total, dt);
+    if (!windowSet_ && detector_.nWindows() == 1)
+    {
+        // The window from the gap's relaxation time at this torque
+        double rhoSum = 0, n = 0;
+        for (const particleSet* set : sets)
+        {
+            if (set->found("density") && set->found("pressure"))
+            {
+                const double* rho = set->get<double>("density").begin();
+                for (std::size_t i = 0; i < set->size(); ++i)
+                {
+                    rhoSum += rho[i];
+                }
+                n += set->size();
+            }
+        }
+        const scalar tau =
+            relaxationTime(detector_.value(), n > 0 ? rhoSum/n : 0);
+        windowSet_ = true;
+        const scalar window = max(minWindow_, windowFactor_*tau);
+        if (window > 1.01*detector_.window())
+        {
+            detector_.reset(window);
+        }
+        Info<< "viscometer: relaxation time " << tau << " s, window "
+            << detector_.window() << " s" << endl;
+        return;
+    }
     const bool timedOut = (t - rampEnd >= maxTime_) && detector_.nWindows() > 0;
     if (steady || timedOut)
     {
@@ -330,6 +403,7 @@ void Foam::slurry::viscometerControl::saveState
 {
     s["viscometer.stage"] = stage_;
     s["viscometer.stageStart"] = stageStart_;
+    s["viscometer.windowSet"] = windowSet_;
     s["viscometer.nRecords"] = double(records_.size());
     for (std::size_t k = 0; k < records_.size(); ++k)
     {
@@ -360,6 +434,7 @@ void Foam::slurry::viscometerControl::restoreState
     }
     stage_ = label(it->second);
     stageStart_ = s.at("viscometer.stageStart");
+    windowSet_ = s.at("viscometer.windowSet") != 0;
     records_.clear();
     const std::size_t n = std::size_t(s.at("viscometer.nRecords"));
     for (std::size_t k = 0; k < n; ++k)
@@ -391,8 +466,9 @@ void Foam::slurry::viscometerControl::writeInfo(Ostream& os) const
         os  << ' ' << r;
     }
     os  << nl
-        << "    ramp " << rampTime_ << " s; steady when the drift of "
-        << detector_.window() << " s window means is below "
+        << "    ramp " << rampTime_ << " s; steady when the drift of"
+        << " window means (" << windowFactor_ << " of the viscous"
+        << " relaxation time, at least " << minWindow_ << " s) is below "
         << 100*detector_.tolerance() << " %, at most " << maxTime_
         << " s per speed; torque scale to the whole bob " << torqueScale_
         << nl;

@@ -10,8 +10,15 @@ Description
     (the walls whose motion is 'drive <bobWall>;') is ramped to each speed
     of 'speeds' in turn over 'rampTime'; after the ramp the bob torque is
     watched until it is steady (steadyStateDetector: window means whose
-    remaining drift is below 'tolerance'), its steady value is recorded,
-    and the next speed begins.  After the last speed the run writes and
+    remaining drift is below 'tolerance' at two windows in a row), its
+    steady value is recorded, and the next speed begins.  The window is
+    'windowFactor' times the gap's viscous relaxation time,
+    tau = rho (Ro - Ri)^2/(pi^2 n mu_app) (the slowest mode of the gap,
+    diffusing with the tangent viscosity n mu_app), at least 'window':
+    mu_app is the apparent viscosity of the first window's torque (power-law
+    bob shear rate), n the slope d ln M/d ln Omega of the last two
+    recorded speeds (0.3 before: a longer wait, never a short one), rho
+    the mean density of the liquid (the sets with a pressure field).  After the last speed the run writes and
     ends.  A speed that is not steady after 'maxTime' is recorded with
     steady = 0 and a warning.
 
@@ -46,9 +53,10 @@ Usage
         bobWall      bob;         // wall (and drive) name, default bob
         steadyState
         {
-            window      0.005;    // [s]
-            tolerance   0.005;    // relative remaining drift
-            maxTime     0.5;      // [s] per speed after the ramp
+            window       0.002;   // shortest window [s]
+            windowFactor 0.5;     // window / viscous relaxation time
+            tolerance    0.003;   // relative remaining drift
+            maxTime      0.5;     // [s] per speed after the ramp
         }
     \endverbatim
 
@@ -110,6 +118,11 @@ private:
         scalar rampTime_;
         word bobWall_;
         scalar maxTime_;
+        scalar minWindow_;
+        scalar windowFactor_;
+
+        //- The window of the current speed is set from its first one
+        bool windowSet_;
 
         //- Whole-bob torque per torque of the models
         scalar torqueScale_;
@@ -138,6 +151,10 @@ private:
 
         void writeRecords() const;
 
+        //- Viscous relaxation time of the gap for a torque at the current
+        //  speed, with the liquid's density rho
+        scalar relaxationTime(const scalar torque, const scalar rho) const;
+
 
 public:
 
@@ -162,7 +179,7 @@ public:
             const scalar t,
             const scalar dt,
             const PtrList<particleModel>& models,
-            const std::vector<word>& setNames
+            const std::vector<const particleSet*>& sets
         );
 
         //- Every speed is recorded

@@ -65,9 +65,22 @@ void Foam::slurry::particleModels::sph::readSettings()
             "viscousTerm", "shearRateCorrection", "densityDiffusion",
             "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
             "walls", "viscousCalibration", "wallVelocity",
-            "hydrostaticSurface"
+            "hydrostaticSurface", "wallRepulsion"
         }
     );
+    if (const dictionary* r = d.findDict("wallRepulsion"))
+    {
+        input::checkEntries(*r, {"distance", "strength"});
+        repulsionDistance_ = input::readInRangeOrDefault
+        (
+            *r, "distance", 1e-3, 1, 0.25,
+            "repulsion range over the particle spacing [-]"
+        );
+        repulsionStrength_ = input::readPositiveOrDefault
+        (
+            *r, "strength", 1, "repulsion strength D over c0^2 [-]"
+        );
+    }
     hydrostatic_ = d.found("hydrostaticSurface");
     if (hydrostatic_)
     {
@@ -348,7 +361,66 @@ void Foam::slurry::particleModels::sph::computeDerivatives
     search(set_.position());
 
     evaluate(v, rho);
+    if (repulsionDistance_ > 0)
+    {
+        repulsionPass(t);
+    }
     ++nEvaluations_;
+}
+
+
+void Foam::slurry::particleModels::sph::repulsionPass(const scalar t)
+{
+    // Wall force per unit mass of Monaghan's (1994) form, with the softer
+    // powers 4 and 2, on a fluid particle closer than r0 to a wall:
+    // f = D [(r0/s)^4 - (r0/s)^2]/s along the wall
+    // normal (the gradient of the signed distance), D = strength c0^2
+    const std::size_t n = set_.size();
+    const vec3* x = set_.position();
+    const double* m = set_.get<double>("mass").begin();
+    vec3* acc = set_.get<vec3>("acceleration").begin();
+    const double r0 = repulsionDistance_*dx_;
+    const double D = repulsionStrength_*eos_.c0*eos_.c0;
+    const double e = 1e-4*dx_;
+    forAll(walls_, w)
+    {
+        const wallMotion::pose p = walls_[w].motion().at(t);
+        const wall& W = walls_[w];
+        const vec3 centre = W.torqueCentre();
+        vec3 F = vec3::Zero(), T = vec3::Zero();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double s0 = W.signedDistance(x[i], p);
+            if (s0 >= r0)
+            {
+                continue;
+            }
+            const double s = std::max(s0, 0.05*r0);
+            vec3 normal;
+            for (int k = 0; k < 3; ++k)
+            {
+                vec3 dp = x[i], dm = x[i];
+                dp[k] += e;
+                dm[k] -= e;
+                normal[k] =
+                    (W.signedDistance(dp, p) - W.signedDistance(dm, p))/(2*e);
+            }
+            if (dim_ == 2)
+            {
+                normal[2] = 0;
+            }
+            normal.normalize();
+            const double q = r0/s;
+            const double q2 = q*q;
+            const vec3 f = (D*(q2*q2 - q2)/s)*normal;
+            acc[i] += f;
+            F -= m[i]*f;
+            // (about the reference centre, as the pair sweep's loads)
+            T -= (x[i] - centre).cross(m[i]*f);
+        }
+        loads_[w].forcePressure += F;
+        loads_[w].torquePressure += T;
+    }
 }
 
 
@@ -421,6 +493,8 @@ Foam::slurry::particleModels::sph::sph
     sphDict_(caseDict(context.runTime, "sphProperties")),
     rheologyDict_(caseDict(context.runTime, "rheologyProperties")),
     dim_(context.domain.dimension()),
+    repulsionDistance_(0),
+    repulsionStrength_(0),
     hydrostatic_(false),
     surface_(vec3::Zero()),
     initialised_(false),
@@ -448,7 +522,7 @@ Foam::slurry::particleModels::sph::sph
     set_.add<double>("mass", restart, 0.0);
     set_.add<vec3>("acceleration", restart, vec3::Zero());
     set_.add<double>("densityRate", restart, 0.0);
-    set_.add<double>("pressure", output, 0.0);
+    set_.add<double>("pressure", outputAndRestart, 0.0);  // (the coupling reads it before the step)
     set_.add<double>("viscosity", outputAndRestart, 0.0);
     if (!rheology_->isNewtonian())
     {
@@ -786,6 +860,17 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << nl
         << "    wallVelocity        "
         << (morrisWallVelocity_ ? "morris (beta max 8)" : "adami") << nl
+        << "    wallRepulsion       ";
+    if (repulsionDistance_ > 0)
+    {
+        os  << "distance " << repulsionDistance_ << " dx, strength "
+            << repulsionStrength_ << " c0^2 (Monaghan 1994 form, powers 4-2)" << nl;
+    }
+    else
+    {
+        os  << "none" << nl;
+    }
+    os
         << "    shearRateCorrection " << Switch(gradientCorrection_) << nl
         << "    densityDiffusion    " << delta_ << nl
         << "    maxDensityVariation " << maxDensityVariation_ << nl

@@ -101,11 +101,21 @@ Usage
         timeStep            { cfl 0.25; viscous 0.125; force 0.25; }  // optional
         wallLayers          3;              // optional: depth of dummies in dx, default 2h
         wallLoads           { writeInterval 1; }   // optional [steps]
+        wallRepulsion       { distance 0.25; strength 1; }  // optional (1)
+        hydrostaticSurface  (0 0.04 0);     // optional (2)
         walls
         {
             floor { type plane; point (0 0 0); normal (0 1 0); }
         }
     \endverbatim
+    (1) The paper's repulsive-force boundary, as a safety net beside the
+        dummy particles: a fluid particle closer than distance*dx to a
+        wall gets a force per mass of Monaghan's (1994) form
+        D [(r0/s)^4 - (r0/s)^2]/s along the wall normal, D = strength
+        c0^2; its reaction is in the wall's pressure load.
+    (2) A fresh start in hydrostatic equilibrium below this point of the
+        free surface: p = rho0 g.(x - x_s), the density from the Tait
+        equation (times the fluid fraction with a coupling).
 
 SourceFiles
     sph.C
@@ -198,6 +208,10 @@ private:
         scalar forceNumber_;
         scalar wallDepth_;
         label loadInterval_;
+
+        //- Monaghan wall repulsion: range over dx (0: none), D over c0^2
+        scalar repulsionDistance_;
+        scalar repulsionStrength_;
 
         //- Fresh start in hydrostatic equilibrium below a surface point
         bool hydrostatic_;
@@ -303,6 +317,10 @@ private:
         void dispatch(const vec3* v, const scalar* rho);
 
         void writeLoads(const scalar t);
+
+        //- Wall repulsion forces on the fluid particles (and their
+        //  reaction in the wall loads)
+        void repulsionPass(const scalar t);
 
 
 public:

@@ -81,6 +81,30 @@ TEST(steadyStateDetector, noiseAboutALevelIsSteady)
 }
 
 
+TEST(steadyStateDetector, noisySlowApproachIsNotCutShort)
+{
+    // A 2 % overshoot relaxing with tau, plus noise of 0.1 % amplitude,
+    // windows of tau/2: the value recorded is within the tolerance
+    const scalar tau = 0.025, tol = 0.003, dt = 1e-5;
+    for (unsigned seed : {1u, 7u, 42u, 1234u})
+    {
+        steadyStateDetector d(0.5*tau, tol);
+        unsigned s = seed;
+        bool steady = false;
+        scalar t = 0;
+        while (!steady && t < 2)
+        {
+            s = 1664525u*s + 1013904223u;
+            const scalar noise = 0.002*(scalar(s)/4294967296.0 - 0.5);
+            t += dt;
+            steady = d.add(1 + 0.02*std::exp(-t/tau) + noise, dt);
+        }
+        ASSERT_TRUE(steady) << "seed " << seed;
+        EXPECT_LT(std::abs(d.value() - 1), tol) << "seed " << seed;
+    }
+}
+
+
 TEST(steadyStateDetector, linearDriftIsNeverSteady)
 {
     // 0.5 per second on a level of 1 to 1.5: 0.33-0.5 % per window, which

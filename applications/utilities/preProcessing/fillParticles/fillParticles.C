@@ -17,9 +17,10 @@ Description
         extent, as z in 2D, gets one layer); 'packing hexagonal' (2D) puts
         rows about dx sqrt(3)/2 apart, alternate rows shifted by dx/2;
       - annulus: rings about the z axis between innerRadius and
-        outerRadius (a whole number of rings about dx sqrt(3)/2 apart,
-        each with round(2 pi r/dx) particles, alternate rings staggered:
-        locally hexagonal), in 3D repeated along z
+        outerRadius (a whole number of rings about dx sqrt(3)/2 apart, or
+        'rings' of them evenly, each with round(2 pi r/dx) particles,
+        alternate rings staggered: locally hexagonal), in 3D repeated
+        along z
         between centre.z + zMin and centre.z + zMax.
     Each particle gets its volume (field 'volume'), from which SPH sets
     its mass.
@@ -83,7 +84,7 @@ void fillAnnulus
     (
         region,
         {"type", "centre", "innerRadius", "outerRadius", "spacing",
-         "zMin", "zMax"}
+         "rings", "zMin", "zMax"}
     );
     const vector c = slurry::input::readVector(region, "centre", "centre [m]");
     const scalar ri =
@@ -125,11 +126,14 @@ void fillAnnulus
     // Rings about dx sqrt(3)/2 apart (a whole number across the gap):
     // with alternate rings staggered by half a spacing the packing is
     // locally hexagonal, which the viscous sums see isotropically
-    const label nr = max
-    (
-        label(1),
-        label(std::round((ro - ri)/(dx*std::sqrt(3.0)/2)))
-    );
+    const label nr =
+        region.found("rings")
+      ? slurry::input::readLabelAtLeast(region, "rings", 1, "number of rings")
+      : max
+        (
+            label(1),
+            label(std::round((ro - ri)/(dx*std::sqrt(3.0)/2)))
+        );
     const scalar dr = (ro - ri)/nr;
     for (label k = 0; k < nr; ++k)
     {

@@ -20,7 +20,15 @@ Description
       - sphWalls {bob cup}: the bob turns with the drive 'bob' that the
         solver's speed schedule sets (viscometerControl), the cup is
         fixed;
-      - fill {gap}: the annulus of liquid for system/fillDict.
+      - fill {gap}: the annulus of liquid for system/fillDict;
+      - with solids (solidsMassFraction > 0, annulus2D): demWalls {bob
+        cup} (material wallMaterial), fillSolids {gap}: rings of spheres
+        whose volume fraction gives the mass fraction with the liquid's
+        density (referenceDensity of sphProperties) and the solids'
+        (the density of the material of the solids set in demProperties),
+        couplingDepth (2 d/3: a sphere of the layer then counts for the
+        area of its disc, so the 2D fluid fraction is the discs' area
+        fraction) and solidsMassFraction (for rheologyProperties).
     The case dictionaries use it as
     \verbatim
         #include "viscometerGeometry"         // in constant/
@@ -48,6 +56,9 @@ Usage
         slabThickness 0.001;        // slab3D only [m], optional
         speeds       (3.5 ... 350); // [rpm]: the fastest sets c0
         bobWall      bob;           // optional, default bob
+        solidsMassFraction 0.3;     // optional, default 0 (pure liquid)
+        solidsSet    solids;        // optional, default solids
+        wallMaterial steel;         // optional, default steel (demProperties)
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -78,7 +89,8 @@ void writeCylinder
     const word& name,
     const scalar radius,
     const word& fluidSide,
-    const word& drive
+    const word& drive,
+    const word& material
 )
 {
     os  << "        " << name << nl
@@ -88,6 +100,10 @@ void writeCylinder
         << "            axis        (0 0 1);" << nl
         << "            radius      " << radius << ";" << nl
         << "            fluidSide   " << fluidSide << ";" << nl;
+    if (!material.empty())
+    {
+        os  << "            material    " << material << ";" << nl;
+    }
     if (!drive.empty())
     {
         os  << "            motion" << nl
@@ -191,6 +207,23 @@ int main(int argc, char *argv[])
     }
 
     const fileName file = runTime.path()/runTime.constant()/"viscometerGeometry";
+    const scalar c = slurry::input::readInRangeOrDefault
+    (
+        dict, "solidsMassFraction", 0, 0.95, 0, "solids mass fraction [-]"
+    );
+    const word solidsSet = dict.getOrDefault<word>("solidsSet", "solids");
+    const word wallMaterial =
+        dict.getOrDefault<word>("wallMaterial", "steel");
+
+    // The solids' rings (annulus2D), filled in once the case dictionaries
+    // that include the geometry can be read
+    struct solidsFill
+    {
+        scalar d = 0, phi = 0, depth = 0, ri = 0, ro = 0, spacing = 0;
+        label rings = 0, count = 0;
+    };
+
+    auto write = [&](const solidsFill* solids)
     {
         OFstream os(file);
         os.precision(10);
@@ -215,9 +248,10 @@ int main(int argc, char *argv[])
             << nl
             << "    referenceVelocity " << V << ";   // bob rim speed at "
             << maxRpm << " rpm" << nl
+            << "    solidsMassFraction " << c << ";" << nl
             << "    sphWalls" << nl << "    {" << nl;
-        writeCylinder(os, bobWall, Ri, "outside", bobWall);
-        writeCylinder(os, "cup", Ro, "inside", word::null);
+        writeCylinder(os, bobWall, Ri, "outside", bobWall, word::null);
+        writeCylinder(os, "cup", Ro, "inside", word::null, word::null);
         os  << "    }" << nl
             << "    fill" << nl << "    {" << nl
             << "        gap" << nl << "        {" << nl
@@ -231,7 +265,132 @@ int main(int argc, char *argv[])
             os  << "            zMin        0;" << nl
                 << "            zMax        " << depth << ";" << nl;
         }
-        os  << "        }" << nl << "    }" << nl << "}" << nl;
+        os  << "        }" << nl << "    }" << nl;
+        if (solids)
+        {
+            os  << "    solidsVolumeFraction " << solids->phi << ";   // "
+                << solids->count << " spheres of " << solids->d << " m" << nl
+                << "    couplingDepth   " << solids->depth << ";   // 2 d/3"
+                << nl
+                << "    demWalls" << nl << "    {" << nl;
+            writeCylinder(os, bobWall, Ri, "outside", bobWall, wallMaterial);
+            writeCylinder(os, "cup", Ro, "inside", word::null, wallMaterial);
+            os  << "    }" << nl
+                << "    fillSolids" << nl << "    {" << nl
+                << "        gap" << nl << "        {" << nl
+                << "            type        annulus;" << nl
+                << "            centre      (0 0 0);" << nl
+                << "            innerRadius " << solids->ri << ";" << nl
+                << "            outerRadius " << solids->ro << ";" << nl
+                << "            spacing     " << solids->spacing << ";" << nl
+                << "            rings       " << solids->rings << ";" << nl
+                << "        }" << nl << "    }" << nl;
+        }
+        os  << "}" << nl;
+    };
+
+    write(nullptr);
+
+    solidsFill solids;
+    if (c > 0)
+    {
+        if (slab)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'solidsMassFraction' in dictionary " << dict.name()
+                << ": solids are filled in the annulus2D scene only" << nl
+                << exit(FatalIOError);
+        }
+        // The densities of the other dictionaries (which can include the
+        // geometry now)
+        IOdictionary sphDict
+        (
+            IOobject("sphProperties", runTime.constant(), runTime,
+                IOobject::MUST_READ, IOobject::NO_WRITE)
+        );
+        IOdictionary demDict
+        (
+            IOobject("demProperties", runTime.constant(), runTime,
+                IOobject::MUST_READ, IOobject::NO_WRITE)
+        );
+        const scalar rhoL = slurry::input::readPositive
+        (
+            sphDict, "referenceDensity", "liquid density [kg/m^3]"
+        );
+        const dictionary& setDict = slurry::input::subDict(demDict, solidsSet);
+        const scalar R = slurry::input::readPositive
+        (
+            setDict, "radius", "solids radius [m]"
+        );
+        const word material = setDict.get<word>("material");
+        const dictionary& mat = slurry::input::subDict
+        (
+            slurry::input::subDict(demDict, "materials"), material
+        );
+        const scalar rhoS = slurry::input::readPositive
+        (
+            mat, "density", "solids density [kg/m^3]"
+        );
+
+        const scalar pi = constant::mathematical::pi;
+        const scalar d = 2*R;
+        solids.d = d;
+        solids.depth = 2*d/3;
+        const scalar phi = (c/rhoS)/(c/rhoS + (1 - c)/rhoL);
+        const scalar area = pi*(sqr(Ro) - sqr(Ri));
+        const label target = label(std::round(phi*area/(pi*R*R)));
+        const scalar w = (Ro - Ri) - d;
+        if (!(w >= 0))
+        {
+            FatalIOErrorInFunction(demDict)
+                << "The solids (diameter " << d << " m) do not fit in the"
+                << " gap of " << Ro - Ri << " m" << nl << exit(FatalIOError);
+        }
+        // Rings of centres from Ri + R to Ro - R, about hexagonal
+        const scalar s0 = d*std::sqrt(pi/(2*std::sqrt(3.0)*phi));
+        label nr = max(label(1), label(std::round(w/(s0*std::sqrt(3.0)/2))) + 1);
+        scalar dr = nr > 1 ? w/(nr - 1) : 0;
+        scalar sTheta = 0;
+        for (;; --nr)
+        {
+            dr = nr > 1 ? w/(nr - 1) : 0;
+            sTheta = constant::mathematical::twoPi*0.5*(Ri + Ro)*nr/target;
+            const bool fits =
+                sTheta >= 1.02*d
+             && (nr == 1 || std::sqrt(sqr(dr) + sqr(0.5*sTheta)) >= 1.02*d);
+            if (fits || nr == 1)
+            {
+                if (!fits)
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "Entry 'solidsMassFraction " << c << "' in"
+                        << " dictionary " << dict.name() << ": a volume"
+                        << " fraction of " << phi << " does not fit in rings"
+                        << " of spheres of " << d << " m in the gap" << nl
+                        << exit(FatalIOError);
+                }
+                break;
+            }
+        }
+        solids.rings = nr;
+        solids.spacing = sTheta;
+        solids.ri = nr > 1 ? Ri + R - 0.5*dr : Ri + R;
+        solids.ro = nr > 1 ? Ro - R + 0.5*dr : Ro - R;
+        // The count fillParticles will place
+        for (label k = 0; k < nr; ++k)
+        {
+            const scalar r =
+                solids.ri + (k + 0.5)*(solids.ro - solids.ri)/nr;
+            solids.count +=
+                label(std::round(constant::mathematical::twoPi*r/sTheta));
+        }
+        solids.phi = solids.count*pi*R*R/area;
+        write(&solids);
+        Info<< "Solids: mass fraction " << c << " with densities " << rhoS
+            << " and " << rhoL << " kg/m^3: volume fraction " << phi
+            << " (target " << target << " spheres of " << d << " m); "
+            << solids.count << " spheres in " << nr << " rings, volume"
+            << " fraction " << solids.phi << nl;
     }
 
     Info<< "Viscometer " << scene << ": bob " << Ri << " m, cup " << Ro
