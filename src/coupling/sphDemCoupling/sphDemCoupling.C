@@ -172,9 +172,32 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     input::checkEntries
     (
         dict_,
-        {"coupling", "fluid", "solids", "dragModel", "fluidFraction", "depth"},
+        {
+            "coupling", "fluid", "solids", "dragModel", "dragViscosity",
+            "fluidFraction", "depth"
+        },
         true
     );
+    if
+    (
+        dict_.found("dragViscosity")
+     && input::readChoice(dict_, "dragViscosity", {"local", "slip"}) == "slip"
+    )
+    {
+        IOdictionary rheologyDict
+        (
+            IOobject
+            (
+                "rheologyProperties",
+                runTime.constant(),
+                runTime,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        slipRheology_ = rheologyModel::New(rheologyDict);
+    }
     if (domain.dimension() == 2)
     {
         depth_ = input::readPositive
@@ -353,6 +376,7 @@ void Foam::slurry::sphDemCoupling::beforeStep()
     double* invNorm = invNorm_.data();
     const cellLinkedList& cells = *fluidCells_;
     const dragModel& drag = *drag_;
+    const rheologyModel* slip = slipRheology_.get();
 
     std::size_t orphans = 0;
     kernel_->withKernel
@@ -415,9 +439,12 @@ void Foam::slurry::sphDemCoupling::beforeStep()
                 epsAt[i] = eps;
                 uAt[i] = u;
                 const double dI = 2*R[i];
+                const double ur = (u - vS[i]).norm();
                 beta[i] = drag.betaNoCheck
                 (
-                    dI, eps, rho, mu, (u - vS[i]).norm()
+                    dI, eps, rho,
+                    slip ? slip->viscosity(ur/dI) : mu,
+                    ur
                 );
             }
             return 0;
@@ -487,6 +514,9 @@ void Foam::slurry::sphDemCoupling::writeInfo(Ostream& os) const
         << fluid_.name().c_str() << "', solids '" << solids_.name().c_str()
         << "'" << nl;
     drag_->writeInfo(os);
+    os  << "    dragViscosity: "
+        << (slipRheology_ ? "slip (rheology at |u_r|/d)" : "local (the liquid's)")
+        << nl;
     if (kernel_)
     {
         os  << "    fluidFraction: kernel " << kernel_->kernelName()

@@ -23,6 +23,13 @@ Description
         density and apparent viscosity (the rheology model's, at the SPH
         shear rate), and the pressure gradient
         grad p_i = sum_a V_a (p_a - p_i) grad W(r_ia, h_c);
+      - the viscosity of the drag law: 'dragViscosity local' (default)
+        takes the liquid's apparent viscosity interpolated to the particle
+        (the rheology model at the SPH shear rate); 'slip' takes the
+        rheology model at the particle's own shear rate |u_r|/d (the
+        usual definition for a sphere settling in a power-law liquid,
+        Chhabra 2006; the unresolved liquid cannot shear at the scale of
+        a particle it does not resolve);
       - force on the particle: F_p = -V_i grad p (buoyancy included,
         never added again) held over the step, and drag beta (u_f - v)
         with beta from the drag model (dragModel: u_r = u_f - v is the
@@ -53,6 +60,7 @@ Usage
         fluid           liquid;     // the SPH particle set
         solids          grains;     // the DEM particle set
         dragModel       DiFelice;   // DiFelice ErgunWenYu Beetstra Stokes
+        dragViscosity   local;      // optional: local | slip
         depth           1e-3;       // 2D only: thickness of the solids' layer [m]
         fluidFraction
         {
@@ -75,6 +83,7 @@ SourceFiles
 #include "cellLinkedList.H"
 #include "couplingKernel.H"
 #include "dragModel.H"
+#include "rheologyModel.H"
 #include "IOdictionary.H"
 #include "Time.H"
 
@@ -106,6 +115,10 @@ private:
         particleSet& fluid_;
         particleSet& solids_;
         autoPtr<dragModel> drag_;
+
+        //- The liquid's rheology at the particles' slip shear rate (null:
+        //  the local apparent viscosity of the liquid)
+        autoPtr<rheologyModel> slipRheology_;
         std::unique_ptr<couplingKernel> kernel_;
 
         std::unique_ptr<cellLinkedList> fluidCells_;

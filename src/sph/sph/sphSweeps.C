@@ -340,6 +340,15 @@ void Foam::slurry::particleModels::sph::forcePass
     const double diffusion = 2*delta_*h_*eos_.c0;
     const label nWalls = walls_.size();
 
+    // With a coupling the density is the superficial one, eps rho, which
+    // varies with the solids and not with the pressure: the pressure term
+    // takes the volume form (p_a + p_b)/(rho_a rho_b), whose sum vanishes
+    // for a uniform pressure whatever eps (the form p/rho^2 would push the
+    // liquid along grad eps by p grad(eps rho)/(eps rho)^2)
+    const bool volumeForm = set_.found("fluidFraction");
+    const double* epsF =
+        volumeForm ? set_.get<double>("fluidFraction").begin() : nullptr;
+
     std::vector<vec3> centres(nWalls);
     for (label w = 0; w < nWalls; ++w)
     {
@@ -393,11 +402,23 @@ void Foam::slurry::particleModels::sph::forcePass
                 drhoA += mB*(vA - vCont).dot(gradW);
                 if (diffusion > 0 && !isWall)
                 {
-                    drhoA -=
-                        diffusion*(mB/rhoB)*(rhoB - rhoA)*F*r2/(r2 + eta2);
+                    // (coupled: diffuse the liquid's own density, not the
+                    // superficial one, which follows the solids)
+                    const double dRho =
+                        epsF
+                      ? epsF[a]*(rho[b]/epsF[b] - rhoA/epsF[a])
+                      : rhoB - rhoA;
+                    drhoA -= diffusion*(mB/rhoB)*dRho*F*r2/(r2 + eta2);
                 }
 
-                const vec3 aP = -mB*(pA + pB)*gradW;
+                const vec3 aP =
+                    volumeForm
+                  ? vec3
+                    (
+                        -mB*(P[a] + (isWall ? wP_[w] : P[b]))
+                       /(rhoA*rhoB)*gradW
+                    )
+                  : vec3(-mB*(pA + pB)*gradW);
                 vec3 aV;
                 if (morris)
                 {

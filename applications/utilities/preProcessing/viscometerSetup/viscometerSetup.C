@@ -40,8 +40,8 @@ Description
 
     Scenes: annulus2D (a cross-section of infinite cylinders) and slab3D
     (a slab of the annulus periodic along the axis, slabThickness deep,
-    default 8 particle spacings).  The bob is centred on the origin, its
-    axis z.
+    default 10 particle spacings: more than two SPH cut-offs for
+    h <= 2.5 dx).  The bob is centred on the origin, its axis z.
 
 Usage
     \b viscometerSetup [-case dir]
@@ -200,7 +200,7 @@ int main(int argc, char *argv[])
     {
         depth = slurry::input::readPositiveOrDefault
         (
-            dict, "slabThickness", 8*dx, "slab thickness [m]"
+            dict, "slabThickness", 10*dx, "slab thickness [m]"
         );
         // A whole number of layers
         depth = max(label(1), label(std::round(depth/dx)))*dx;
