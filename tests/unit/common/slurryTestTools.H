@@ -9,6 +9,7 @@ Description
         it did not stop)
       - dictionaryFromString(text): parse a dictionary from text
       - scratchDir(name): a fresh folder under $TMPDIR for files of a test
+      - EXPECT_REL(a, b, tol): |a - b| <= tol |b|, with both values printed
 
 \*---------------------------------------------------------------------------*/
 
@@ -21,12 +22,34 @@ Description
 #include "IStringStream.H"
 #include "OSspecific.H"
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <string>
 
 namespace slurryTest
 {
+inline ::testing::AssertionResult relativelyClose
+(
+    const char* aExpr,
+    const char* bExpr,
+    const char*,
+    double a,
+    double b,
+    double tol
+)
+{
+    if (std::abs(a - b) <= tol*std::abs(b))
+    {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure()
+        << aExpr << " = " << a << " and " << bExpr << " = " << b
+        << " differ by " << std::abs(a - b)/std::abs(b)
+        << " relative, more than " << tol;
+}
+
+
 
 inline std::string errorMessage(const std::function<void()>& f)
 {
@@ -61,6 +84,10 @@ inline Foam::fileName scratchDir(const std::string& name)
 }
 
 } // End namespace slurryTest
+
+#define EXPECT_REL(a, b, tol) \
+    EXPECT_PRED_FORMAT3(slurryTest::relativelyClose, a, b, tol)
+
 
 #endif
 

@@ -4,7 +4,6 @@
 Description
       - buildDrag(text): dragModel::New on a dictionary parsed from text
         (the contents of a constant/couplingProperties)
-      - EXPECT_REL(a, b, tol): |a - b| <= tol |b|, with both values printed
       - EXPECT_HAS(message, part): part is a substring of message
       - failure(f): the message of the fatal error f raises
 
@@ -32,25 +31,6 @@ inline Foam::autoPtr<Foam::slurry::dragModel> buildDrag
 }
 
 
-inline ::testing::AssertionResult relativelyClose
-(
-    const char* aExpr,
-    const char* bExpr,
-    const char*,
-    double a,
-    double b,
-    double tol
-)
-{
-    if (std::abs(a - b) <= tol*std::abs(b))
-    {
-        return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure()
-        << aExpr << " = " << a << " and " << bExpr << " = " << b
-        << " differ by " << std::abs(a - b)/std::abs(b)
-        << " relative, more than " << tol;
-}
 
 
 inline bool has(const std::string& message, const std::string& part)
@@ -60,8 +40,6 @@ inline bool has(const std::string& message, const std::string& part)
 
 } // End namespace slurryTest
 
-#define EXPECT_REL(a, b, tol) \
-    EXPECT_PRED_FORMAT3(slurryTest::relativelyClose, a, b, tol)
 
 #define EXPECT_HAS(message, part) \
     EXPECT_TRUE(slurryTest::has(message, part)) \

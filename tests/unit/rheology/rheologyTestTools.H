@@ -4,7 +4,6 @@
 Description
       - buildRheology(text): rheologyModel::New on a dictionary parsed from
         text (the contents of a constant/rheologyProperties)
-      - EXPECT_REL(a, b, tol): |a - b| <= tol |b|, with both values printed
       - shearRates(): the shear rates [1/s] every model is checked at,
         0 and very large included
 
@@ -32,25 +31,6 @@ inline Foam::autoPtr<Foam::slurry::rheologyModel> buildRheology
 }
 
 
-inline ::testing::AssertionResult relativelyClose
-(
-    const char* aExpr,
-    const char* bExpr,
-    const char*,
-    double a,
-    double b,
-    double tol
-)
-{
-    if (std::abs(a - b) <= tol*std::abs(b))
-    {
-        return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure()
-        << aExpr << " = " << a << " and " << bExpr << " = " << b
-        << " differ by " << std::abs(a - b)/std::abs(b)
-        << " relative, more than " << tol;
-}
 
 
 inline std::vector<double> shearRates()
@@ -60,8 +40,6 @@ inline std::vector<double> shearRates()
 
 } // End namespace slurryTest
 
-#define EXPECT_REL(a, b, tol) \
-    EXPECT_PRED_FORMAT3(slurryTest::relativelyClose, a, b, tol)
 
 #endif
 

@@ -2,7 +2,6 @@
   slurryFoam: helpers of the viscometer unit tests
 -------------------------------------------------------------------------------
 Description
-      - EXPECT_REL(a, b, tol): |a - b| <= tol |b|, with both values printed
       - EXPECT_HAS(message, part): part is in message
       - dinGeometry(): the DIN 53019 / ISO 3219 size of the worked example
         of the validation notes (Ri = 13.33 mm, delta = 1.0847, L = 40 mm)
@@ -25,25 +24,6 @@ Description
 namespace slurryTest
 {
 
-inline ::testing::AssertionResult relativelyClose
-(
-    const char* aExpr,
-    const char* bExpr,
-    const char*,
-    double a,
-    double b,
-    double tol
-)
-{
-    if (std::abs(a - b) <= tol*std::abs(b))
-    {
-        return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure()
-        << aExpr << " = " << a << " and " << bExpr << " = " << b
-        << " differ by " << std::abs(a - b)/std::abs(b)
-        << " relative, more than " << tol;
-}
 
 
 inline bool contains(const std::string& message, const std::string& part)
@@ -92,8 +72,6 @@ inline std::vector<double> exactTorques
 
 } // End namespace slurryTest
 
-#define EXPECT_REL(a, b, tol) \
-    EXPECT_PRED_FORMAT3(slurryTest::relativelyClose, a, b, tol)
 
 #define EXPECT_HAS(message, part) \
     EXPECT_TRUE(slurryTest::contains(message, part)) \

@@ -25,47 +25,13 @@ namespace dragModels
 
 Foam::slurry::dragModels::Beetstra::Beetstra(const dictionary& dict)
 :
-    dragModel(),
-    formula_()
+    formulaDragModel<BeetstraFormula>()
 {
     coeffsDict(dict, typeName, wordList());
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-double Foam::slurry::dragModels::Beetstra::betaNoCheck
-(
-    const double d,
-    const double eps,
-    const double rhoF,
-    const double mu,
-    const double magUr
-) const
-{
-    return formula_(d, eps, rhoF, mu, magUr);
-}
-
-
-void Foam::slurry::dragModels::Beetstra::betaSweep
-(
-    const dragSweepInputs& in,
-    double* beta
-) const
-{
-    sweepDragBeta(formula_, in, beta);
-}
-
-
-void Foam::slurry::dragModels::Beetstra::forceSweep
-(
-    const dragSweepInputs& in,
-    vec3* F
-) const
-{
-    sweepDragForce(formula_, in, F);
-}
-
 
 void Foam::slurry::dragModels::Beetstra::writeInfo(Ostream& os) const
 {

@@ -51,7 +51,7 @@ SourceFiles
 #ifndef slurry_dragModels_Beetstra_H
 #define slurry_dragModels_Beetstra_H
 
-#include "dragModel.H"
+#include "formulaDragModel.H"
 #include "BeetstraDragFormula.H"
 
 namespace Foam
@@ -67,13 +67,8 @@ namespace dragModels
 
 class Beetstra final
 :
-    public dragModel
+    public formulaDragModel<BeetstraFormula>
 {
-    // Private data
-
-        BeetstraFormula formula_;
-
-
 public:
 
     //- Runtime type information
@@ -87,19 +82,6 @@ public:
 
 
     // Member functions
-
-        double betaNoCheck
-        (
-            const double d,
-            const double eps,
-            const double rhoF,
-            const double mu,
-            const double magUr
-        ) const override;
-
-        void betaSweep(const dragSweepInputs& in, double* beta) const override;
-
-        void forceSweep(const dragSweepInputs& in, vec3* F) const override;
 
         void writeInfo(Ostream& os) const override;
 };

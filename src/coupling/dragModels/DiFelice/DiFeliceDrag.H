@@ -65,7 +65,7 @@ SourceFiles
 #ifndef slurry_dragModels_DiFelice_H
 #define slurry_dragModels_DiFelice_H
 
-#include "dragModel.H"
+#include "formulaDragModel.H"
 #include "DiFeliceDragFormula.H"
 
 namespace Foam
@@ -81,13 +81,8 @@ namespace dragModels
 
 class DiFelice final
 :
-    public dragModel
+    public formulaDragModel<DiFeliceFormula>
 {
-    // Private data
-
-        DiFeliceFormula formula_;
-
-
 public:
 
     //- Runtime type information
@@ -101,19 +96,6 @@ public:
 
 
     // Member functions
-
-        double betaNoCheck
-        (
-            const double d,
-            const double eps,
-            const double rhoF,
-            const double mu,
-            const double magUr
-        ) const override;
-
-        void betaSweep(const dragSweepInputs& in, double* beta) const override;
-
-        void forceSweep(const dragSweepInputs& in, vec3* F) const override;
 
         void writeInfo(Ostream& os) const override;
 };

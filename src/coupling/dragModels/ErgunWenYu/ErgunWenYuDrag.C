@@ -26,8 +26,7 @@ namespace dragModels
 
 Foam::slurry::dragModels::ErgunWenYu::ErgunWenYu(const dictionary& dict)
 :
-    dragModel(),
-    formula_(),
+    formulaDragModel<ErgunWenYuFormula>(),
     epsSwitchDefault_(true)
 {
     const dictionary& c = coeffsDict(dict, typeName, {"epsSwitch"});
@@ -51,39 +50,6 @@ Foam::slurry::dragModels::ErgunWenYu::ErgunWenYu(const dictionary& dict)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-double Foam::slurry::dragModels::ErgunWenYu::betaNoCheck
-(
-    const double d,
-    const double eps,
-    const double rhoF,
-    const double mu,
-    const double magUr
-) const
-{
-    return formula_(d, eps, rhoF, mu, magUr);
-}
-
-
-void Foam::slurry::dragModels::ErgunWenYu::betaSweep
-(
-    const dragSweepInputs& in,
-    double* beta
-) const
-{
-    sweepDragBeta(formula_, in, beta);
-}
-
-
-void Foam::slurry::dragModels::ErgunWenYu::forceSweep
-(
-    const dragSweepInputs& in,
-    vec3* F
-) const
-{
-    sweepDragForce(formula_, in, F);
-}
-
 
 void Foam::slurry::dragModels::ErgunWenYu::writeInfo(Ostream& os) const
 {

@@ -62,7 +62,7 @@ SourceFiles
 #ifndef slurry_dragModels_ErgunWenYu_H
 #define slurry_dragModels_ErgunWenYu_H
 
-#include "dragModel.H"
+#include "formulaDragModel.H"
 #include "ErgunWenYuDragFormula.H"
 
 namespace Foam
@@ -78,11 +78,10 @@ namespace dragModels
 
 class ErgunWenYu final
 :
-    public dragModel
+    public formulaDragModel<ErgunWenYuFormula>
 {
     // Private data
 
-        ErgunWenYuFormula formula_;
 
         //- epsSwitch took its default (for writeInfo)
         bool epsSwitchDefault_;
@@ -107,19 +106,6 @@ public:
         {
             return formula_;
         }
-
-        double betaNoCheck
-        (
-            const double d,
-            const double eps,
-            const double rhoF,
-            const double mu,
-            const double magUr
-        ) const override;
-
-        void betaSweep(const dragSweepInputs& in, double* beta) const override;
-
-        void forceSweep(const dragSweepInputs& in, vec3* F) const override;
 
         void writeInfo(Ostream& os) const override;
 };

@@ -25,47 +25,13 @@ namespace dragModels
 
 Foam::slurry::dragModels::Stokes::Stokes(const dictionary& dict)
 :
-    dragModel(),
-    formula_()
+    formulaDragModel<StokesFormula>()
 {
     coeffsDict(dict, typeName, wordList());
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-double Foam::slurry::dragModels::Stokes::betaNoCheck
-(
-    const double d,
-    const double eps,
-    const double rhoF,
-    const double mu,
-    const double magUr
-) const
-{
-    return formula_(d, eps, rhoF, mu, magUr);
-}
-
-
-void Foam::slurry::dragModels::Stokes::betaSweep
-(
-    const dragSweepInputs& in,
-    double* beta
-) const
-{
-    sweepDragBeta(formula_, in, beta);
-}
-
-
-void Foam::slurry::dragModels::Stokes::forceSweep
-(
-    const dragSweepInputs& in,
-    vec3* F
-) const
-{
-    sweepDragForce(formula_, in, F);
-}
-
 
 void Foam::slurry::dragModels::Stokes::writeInfo(Ostream& os) const
 {

@@ -37,7 +37,7 @@ SourceFiles
 #ifndef slurry_dragModels_Stokes_H
 #define slurry_dragModels_Stokes_H
 
-#include "dragModel.H"
+#include "formulaDragModel.H"
 #include "StokesDragFormula.H"
 
 namespace Foam
@@ -53,13 +53,8 @@ namespace dragModels
 
 class Stokes final
 :
-    public dragModel
+    public formulaDragModel<StokesFormula>
 {
-    // Private data
-
-        StokesFormula formula_;
-
-
 public:
 
     //- Runtime type information
@@ -73,19 +68,6 @@ public:
 
 
     // Member functions
-
-        double betaNoCheck
-        (
-            const double d,
-            const double eps,
-            const double rhoF,
-            const double mu,
-            const double magUr
-        ) const override;
-
-        void betaSweep(const dragSweepInputs& in, double* beta) const override;
-
-        void forceSweep(const dragSweepInputs& in, vec3* F) const override;
 
         void writeInfo(Ostream& os) const override;
 };
