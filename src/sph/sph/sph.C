@@ -65,7 +65,7 @@ void Foam::slurry::particleModels::sph::readSettings()
             "viscousTerm", "shearRateCorrection", "densityDiffusion",
             "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
             "walls", "viscousCalibration", "wallVelocity",
-            "hydrostaticSurface", "wallRepulsion"
+            "hydrostaticSurface", "wallRepulsion", "bodyForce"
         }
     );
     if (const dictionary* r = d.findDict("wallRepulsion"))
@@ -80,6 +80,14 @@ void Foam::slurry::particleModels::sph::readSettings()
         (
             *r, "strength", 1, "repulsion strength D over c0^2 [-]"
         );
+    }
+    if (d.found("bodyForce"))
+    {
+        const vector b = input::readVector
+        (
+            d, "bodyForce", "body force per unit mass of the liquid [m/s^2]"
+        );
+        bodyForce_ = vec3(b.x(), b.y(), b.z());
     }
     hydrostatic_ = d.found("hydrostaticSurface");
     if (hydrostatic_)
@@ -495,6 +503,7 @@ Foam::slurry::particleModels::sph::sph
     dim_(context.domain.dimension()),
     repulsionDistance_(0),
     repulsionStrength_(0),
+    bodyForce_(vec3::Zero()),
     hydrostatic_(false),
     surface_(vec3::Zero()),
     initialised_(false),
@@ -579,7 +588,7 @@ void Foam::slurry::particleModels::sph::start()
             set_.found("fluidFraction")
           ? set_.get<double>("fluidFraction").begin()
           : nullptr;
-        const vec3& g = context_.gravity;
+        const vec3 g = context_.gravity + bodyForce_;
         for (std::size_t i = 0; i < n; ++i)
         {
             const double p = eos_.rho0*g.dot(x[i] - surface_);
@@ -860,6 +869,8 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << nl
         << "    wallVelocity        "
         << (morrisWallVelocity_ ? "morris (beta max 8)" : "adami") << nl
+        << "    bodyForce           (" << bodyForce_[0] << ' ' << bodyForce_[1]
+        << ' ' << bodyForce_[2] << ") m/s^2" << nl
         << "    wallRepulsion       ";
     if (repulsionDistance_ > 0)
     {

@@ -103,6 +103,8 @@ Usage
         wallLoads           { writeInterval 1; }   // optional [steps]
         wallRepulsion       { distance 0.25; strength 1; }  // optional (1)
         hydrostaticSurface  (0 0.04 0);     // optional (2)
+        bodyForce           (0 0 0);        // optional [m/s^2], the liquid's,
+                                            // added to gravity (e.g. -grad p/rho)
         walls
         {
             floor { type plane; point (0 0 0); normal (0 1 0); }
@@ -212,6 +214,9 @@ private:
         //- Monaghan wall repulsion: range over dx (0: none), D over c0^2
         scalar repulsionDistance_;
         scalar repulsionStrength_;
+
+        //- Body force per unit mass of the liquid, added to gravity
+        vec3 bodyForce_;
 
         //- Fresh start in hydrostatic equilibrium below a surface point
         bool hydrostatic_;

@@ -181,7 +181,7 @@ void Foam::slurry::particleModels::sph::wallPass
     const std::size_t nF = set_.size();
     const std::size_t nW = wx_.size();
     const domainBox& box = context_.domain;
-    const vec3 g = context_.gravity;
+    const vec3 g = context_.gravity + bodyForce_;   // (per unit mass)
 
     // Fluid pressure from the densities being evaluated
     // (with a coupling the density is the superficial one, eps rho, and
@@ -326,7 +326,7 @@ void Foam::slurry::particleModels::sph::forcePass
 {
     const std::size_t nF = set_.size();
     const domainBox& box = context_.domain;
-    const vec3 g = context_.gravity;
+    const vec3 g = context_.gravity + bodyForce_;   // (per unit mass)
     const double* m = set_.get<double>("mass").begin();
     const double* P = set_.get<double>("pressure").begin();
     const double* mu = set_.get<double>("viscosity").begin();
