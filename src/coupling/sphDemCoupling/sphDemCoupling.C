@@ -4,6 +4,7 @@
 
 #include "sphDemCoupling.H"
 #include "inputChecks.H"
+#include "fluidFractionSweeps.H"
 #include "mathematicalConstants.H"
 #include "OSspecific.H"
 
@@ -93,43 +94,31 @@ void Foam::slurry::sphDemCoupling::updateVolumes()
 
 void Foam::slurry::sphDemCoupling::fluidFraction()
 {
-    const std::size_t nF = fluid_.size();
     const vec3* xF = fluid_.position();
     const vec3* xS = solids_.position();
-    const double* V = volume_.data();
-    double* eps = fluid_.get<double>("fluidFraction").begin();
-    const double epsMin = kernel_->epsMin();
     const cellLinkedList& cells = *solidCells_;
-
-    std::size_t clipped = 0;
-    kernel_->withKernel
+    const auto forSolid = [&](std::size_t a, const auto& visit)
+    {
+        cells.forNeighboursOfPoint
+        (
+            xF[a], xS,
+            [&](std::size_t i, const vec3&, double r2)
+            {
+                visit(i, std::sqrt(r2));
+            }
+        );
+    };
+    nClipped_ = kernel_->withKernel
     (
         [&](const auto& K)
         {
-            #pragma omp parallel for reduction(+:clipped) schedule(static) if(nF >= parallelThreshold)
-            for (std::size_t a = 0; a < nF; ++a)
-            {
-                double sum = 0;
-                cells.forNeighboursOfPoint
-                (
-                    xF[a], xS,
-                    [&](std::size_t i, const vec3&, double r2)
-                    {
-                        sum += V[i]*K.W(std::sqrt(r2));
-                    }
-                );
-                double e = 1 - sum;
-                if (e < epsMin)
-                {
-                    e = epsMin;
-                    ++clipped;
-                }
-                eps[a] = e;
-            }
-            return 0;
+            return fluidFractionSweep
+            (
+                K, kernel_->epsMin(), fluid_.size(), volume_.data(),
+                forSolid, fluid_.get<double>("fluidFraction").begin()
+            );
         }
     );
-    nClipped_ = clipped;
 }
 
 
@@ -470,36 +459,41 @@ void Foam::slurry::sphDemCoupling::afterSolids()
     }
     const auto t0 = std::chrono::steady_clock::now();
 
-    const std::size_t nF = fluid_.size();
-    const vec3* xF = fluid_.position();
-    // The impulse of all fluid forces in the solids' step, over its length
+    // The impulse of all fluid forces in the solids' step, over its
+    // length, per unit depth of the liquid in 2D
+    const std::size_t nS = solids_.size();
     const vec3* J = solids_.get<vec3>("dragForce").begin();
-    vec3* fc = fluid_.get<vec3>("couplingForce").begin();
-    const double* invNorm = invNorm_.data();
-    const double perDepth = 1/depth_;
+    reaction_.resize(nS);
+    for (std::size_t i = 0; i < nS; ++i)
+    {
+        reaction_[i] = J[i]/depth_;
+    }
 
-    // The weights of beforeStep (the solids' positions then): the same
-    // pairs and kernel values, so sum_a f_a = -sum_i F_i
+    // Spread with the weights of beforeStep (the solids' positions then):
+    // the same pairs and kernel values, so sum_a f_a = -sum_i F_i
+    const vec3* xF = fluid_.position();
+    const vec3* xs0 = xStart_.data();
     const cellLinkedList& cells = *solidCells_;
-    const std::vector<vec3>& xs0 = xStart_;
+    const auto forSolid = [&](std::size_t a, const auto& visit)
+    {
+        cells.forNeighboursOfPoint
+        (
+            xF[a], xs0,
+            [&](std::size_t i, const vec3&, double r2)
+            {
+                visit(i, std::sqrt(r2));
+            }
+        );
+    };
     kernel_->withKernel
     (
         [&](const auto& K)
         {
-            #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
-            for (std::size_t a = 0; a < nF; ++a)
-            {
-                vec3 f = vec3::Zero();
-                cells.forNeighboursOfPoint
-                (
-                    xF[a], xs0.data(),
-                    [&](std::size_t i, const vec3&, double r2)
-                    {
-                        f -= (perDepth*K.W(std::sqrt(r2))*invNorm[i])*J[i];
-                    }
-                );
-                fc[a] = f;
-            }
+            spreadReactionSweep
+            (
+                K, fluid_.size(), invNorm_.data(), reaction_.data(),
+                forSolid, fluid_.get<vec3>("couplingForce").begin()
+            );
             return 0;
         }
     );

@@ -132,6 +132,7 @@ private:
         std::vector<double> sphereVolume_; //- V_i
         double depth_;                     //- 2D: layer depth (3D: 1)
         std::vector<vec3> xStart_;         //- positions at beforeStep
+        std::vector<vec3> reaction_;       //- impulse/dt spread to the liquid
         std::size_t nOrphans_;
         std::size_t nClipped_;
         double seconds_;
