@@ -604,6 +604,10 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         viscometer_.reset(new viscometerControl(runTime_, domain_));
     }
     readSets();
+    for (const auto& set : sets_)
+    {
+        setPointers_.push_back(set.get());
+    }
     if (sphDemCoupling::present(runTime_))
     {
         coupling_.reset(new sphDemCoupling(runTime_, domain_, sets_));
@@ -754,12 +758,7 @@ void Foam::slurry::sphDemSolver::evolve()
 
     if (viscometer_)
     {
-        std::vector<const particleSet*> sets;
-        for (const auto& set : sets_)
-        {
-            sets.push_back(set.get());
-        }
-        viscometer_->update(runTime_.value(), dt, models_, sets);
+        viscometer_->update(runTime_.value(), dt, models_, setPointers_);
         if (viscometer_->finished())
         {
             // The schedule is done: write this state and end the run

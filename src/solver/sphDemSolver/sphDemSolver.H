@@ -100,6 +100,9 @@ class sphDemSolver
 
         std::vector<std::unique_ptr<particleSet>> sets_;
 
+        //- The same sets, for the viscometer's torque split
+        std::vector<const particleSet*> setPointers_;
+
         PtrList<particleModel> models_;
 
         PtrList<vtkParticleWriter> writers_;

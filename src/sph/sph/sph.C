@@ -362,7 +362,7 @@ void Foam::slurry::particleModels::sph::computeDerivatives
 )
 {
     placeWalls(t);
-    if (morrisWallVelocity_)
+    if (morrisWallVelocity_ || repulsionDistance_ > 0)
     {
         wallDistances(t);
     }
@@ -395,10 +395,11 @@ void Foam::slurry::particleModels::sph::repulsionPass(const scalar t)
         const wallMotion::pose p = walls_[w].motion().at(t);
         const wall& W = walls_[w];
         const vec3 centre = W.torqueCentre();
+        const scalar* dist = fluidWallDist_.data() + w*n;
         vec3 F = vec3::Zero(), T = vec3::Zero();
         for (std::size_t i = 0; i < n; ++i)
         {
-            const double s0 = W.signedDistance(x[i], p);
+            const double s0 = dist[i];
             if (s0 >= r0)
             {
                 continue;

@@ -244,7 +244,8 @@ private:
         //  extrapolation works on the velocity relative to it)
         std::vector<wallMotion::pose> poses_;
 
-        //- Distance of every fluid particle to every wall [w*nF + a]
+        //- Distance of every fluid particle to every wall [w*nF + a] (for
+        //  the Morris wall velocity and the wall repulsion)
         std::vector<scalar> fluidWallDist_;
 
 
