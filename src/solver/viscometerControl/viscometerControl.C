@@ -154,6 +154,7 @@ Foam::slurry::viscometerControl::viscometerControl
             "scene", "innerRadius", "outerRadius", "length", "bottomGap",
             "speeds", "rampTime", "resolution", "bobWall", "steadyState",
             "solidsMassFraction", "solidsSet", "wallMaterial", "slabThickness",
+            "sectorAngle",
             "flowCurve"
         }
     );
@@ -223,17 +224,25 @@ Foam::slurry::viscometerControl::viscometerControl
         }
         torqueScale_ = length_/domain.length()[2];
     }
-    else if (scene_ == "cupAndBob3D")
+    else if (scene_ == "sector3D")
     {
-        torqueScale_ = 1;
+        // (the models give the whole ring's torque of a sector)
+        if (domain.dimension() != 3 || !domain.periodic(2))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'scene sector3D' in dictionary " << dict_.name()
+                << " needs a 3D case periodic along z" << nl
+                << exit(FatalIOError);
+        }
+        torqueScale_ = length_/domain.length()[2];
     }
     else
     {
         FatalIOErrorInFunction(dict_)
             << "Entry 'scene " << scene_ << "' in dictionary " << dict_.name()
-            << ": the sector scene needs rotational periodicity, which the"
-            << " solver does not have yet; use annulus2D or slab3D" << nl
-            << exit(FatalIOError);
+            << ": the cup-and-bob scene needs a free surface and the bob's"
+            << " end, which the solver does not have yet; use annulus2D,"
+            << " slab3D or sector3D" << nl << exit(FatalIOError);
     }
 }
 

@@ -28,7 +28,8 @@ Description
     scaled to the whole bob of immersed length 'length':
       - annulus2D: the 2D torque per metre of depth times length,
       - slab3D: times length over the periodic depth of the domain,
-      - cupAndBob3D: as computed.
+      - sector3D: as slab3D, the models giving the torque of the whole
+        ring of sectors (rotational periodicity).
 
     Writes
       - postProcessing/viscometer/<startTime>/torque.dat: every step,
@@ -44,7 +45,7 @@ Usage
     constant/viscometerProperties (entries read here; viscometerSetup and
     flowCurve read the geometry entries too):
     \verbatim
-        scene        annulus2D;   // annulus2D slab3D cupAndBob3D
+        scene        annulus2D;   // annulus2D slab3D sector3D
         innerRadius  0.01333;     // bob [m]
         outerRadius  0.014459;    // cup [m]
         length       0.04;        // immersed bob length [m]

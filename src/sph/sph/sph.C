@@ -65,9 +65,21 @@ void Foam::slurry::particleModels::sph::readSettings()
             "viscousTerm", "shearRateCorrection", "densityDiffusion",
             "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
             "walls", "viscousCalibration", "wallVelocity",
-            "hydrostaticSurface", "wallRepulsion", "bodyForce"
+            "hydrostaticSurface", "wallRepulsion", "bodyForce",
+            "rotationalPeriodicity"
         }
     );
+    if (const dictionary* r = d.findDict("rotationalPeriodicity"))
+    {
+        sector_.reset(new sectorPeriodicity(*r));
+    }
+    else if (d.found("rotationalPeriodicity"))
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'rotationalPeriodicity' in " << d.name()
+            << " must be a sub-dictionary {axis; angle; origin;}" << nl
+            << exit(FatalIOError);
+    }
     if (const dictionary* r = d.findDict("wallRepulsion"))
     {
         input::checkEntries(*r, {"distance", "strength"});
@@ -253,7 +265,28 @@ void Foam::slurry::particleModels::sph::makeDummies()
     forAll(walls_, w)
     {
         const std::size_t before = wx0_.size();
-        walls_[w].dummyParticles(dx_, wallDepth_, layouts_[w], wx0_, volume);
+        wall::dummyLayout layout = layouts_[w];
+        if (sector_)
+        {
+            layout.sectors = sector_->sectors();
+        }
+        walls_[w].dummyParticles(dx_, wallDepth_, layout, wx0_, volume);
+        if (sector_)
+        {
+            // Keep one sector's dummies (curved walls give only those)
+            std::size_t kept = before;
+            for (std::size_t k = before; k < wx0_.size(); ++k)
+            {
+                if (sector_->inside(wx0_[k]))
+                {
+                    wx0_[kept] = wx0_[k];
+                    volume[kept] = volume[k];
+                    ++kept;
+                }
+            }
+            wx0_.resize(kept);
+            volume.resize(kept);
+        }
         wWall_.resize(wx0_.size(), int(w));
         for (std::size_t k = before; k < wx0_.size(); ++k)
         {
@@ -306,7 +339,7 @@ void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
         }
         const wallMotion::pose& p = poses_[w];
         const vec3 o0 = m.origin();
-        const std::size_t n = wx0_.size();
+        const std::size_t n = wx0_.size();   // (not the images)
         #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
         for (std::size_t k = 0; k < n; ++k)
         {
@@ -316,6 +349,10 @@ void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
             }
             wx_[k] = p.position(wx0_[k], o0);
             context_.domain.wrap(wx_[k]);
+            if (sector_)
+            {
+                sector_->wrap(wx_[k]);
+            }
             wv_[k] = p.velocityAt(wx_[k]);
             wa_[k] = p.accelerationAt(wx_[k]);
         }
@@ -345,12 +382,130 @@ void Foam::slurry::particleModels::sph::wallDistances(const scalar t)
 void Foam::slurry::particleModels::sph::search(const vec3* x)
 {
     const std::size_t nF = set_.size();
-    const std::size_t nW = wx_.size();
-    allX_.resize(nF + nW);
+    const std::size_t nW = wx0_.size();
+
+    imageSource_.clear();
+    imageTurn_.clear();
+    nFluidImages_ = 0;
+    std::size_t nWI = 0;
+    if (sector_)
+    {
+        sector_->images(x, nF, 2*h_, imageSource_, imageTurn_);
+        nFluidImages_ = imageSource_.size();
+        sector_->images(wx_.data(), nW, 2*h_, imageSource_, imageTurn_);
+        nWI = imageSource_.size() - nFluidImages_;
+    }
+
+    // Dummy images: turned copies of their sources' prescribed motion
+    // (the pressure and no-slip velocity follow after the wall pass)
+    for (auto* f : {&wx_, &wv_, &wa_, &wvGhost_})
+    {
+        f->resize(nW + nWI);
+    }
+    for (auto* f : {&wP_, &wRho_, &wMass_, &wDist_})
+    {
+        f->resize(nW + nWI);
+    }
+    wWall_.resize(nW + nWI);
+    for (std::size_t g = 0; g < nWI; ++g)
+    {
+        const std::size_t k = nW + g;
+        const std::size_t src = imageSource_[nFluidImages_ + g];
+        const int turn = imageTurn_[nFluidImages_ + g];
+        wx_[k] = sector_->origin() + sector_->turned(wx_[src] - sector_->origin(), turn);
+        wv_[k] = sector_->turned(wv_[src], turn);
+        wa_[k] = sector_->turned(wa_[src], turn);
+        wMass_[k] = wMass_[src];
+        wDist_[k] = wDist_[src];
+        wWall_[k] = wWall_[src];
+    }
+
+    const std::size_t nFA = nF + nFluidImages_;
+    allX_.resize(nFA + nW + nWI);
     std::copy(x, x + nF, allX_.begin());
-    std::copy(wx_.begin(), wx_.end(), allX_.begin() + nF);
+    for (std::size_t g = 0; g < nFluidImages_; ++g)
+    {
+        allX_[nF + g] =
+            sector_->origin()
+          + sector_->turned(x[imageSource_[g]] - sector_->origin(), imageTurn_[g]);
+    }
+    std::copy(wx_.begin(), wx_.end(), allX_.begin() + nFA);
+
+    if (sector_)
+    {
+        for (std::size_t k = nF; k < allX_.size(); ++k)
+        {
+            if ((k < nFA || k >= nFA + nW) && !context_.domain.contains(allX_[k]))
+            {
+                FatalIOErrorInFunction(sphDict_)
+                    << "The image across the seam of rotational periodicity"
+                    << " of a particle lies at " << str(allX_[k]).c_str()
+                    << ", outside the domain of constant/sphDemProperties:"
+                    << " the domain must hold the sector and 2h = " << 2*h_
+                    << " m beyond its seams (and the walls' dummies)" << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
     cells_->build(allX_.data(), allX_.size());
     list_.build(*cells_, allX_.data(), allX_.size());
+}
+
+
+const Foam::scalar* Foam::slurry::particleModels::sph::withImages
+(
+    const scalar* f,
+    std::vector<scalar>& all
+) const
+{
+    if (nFluidImages_ == 0)
+    {
+        return f;
+    }
+    const std::size_t nF = set_.size();
+    all.resize(nF + nFluidImages_);
+    std::copy(f, f + nF, all.begin());
+    for (std::size_t g = 0; g < nFluidImages_; ++g)
+    {
+        all[nF + g] = f[imageSource_[g]];
+    }
+    return all.data();
+}
+
+
+const Foam::slurry::vec3* Foam::slurry::particleModels::sph::withImages
+(
+    const vec3* v,
+    std::vector<vec3>& all
+) const
+{
+    if (nFluidImages_ == 0)
+    {
+        return v;
+    }
+    const std::size_t nF = set_.size();
+    all.resize(nF + nFluidImages_);
+    std::copy(v, v + nF, all.begin());
+    for (std::size_t g = 0; g < nFluidImages_; ++g)
+    {
+        all[nF + g] = sector_->turned(v[imageSource_[g]], imageTurn_[g]);
+    }
+    return all.data();
+}
+
+
+void Foam::slurry::particleModels::sph::updateDummyImages()
+{
+    const std::size_t nW = wx0_.size();
+    for (std::size_t k = nW; k < wx_.size(); ++k)
+    {
+        const std::size_t g = nFluidImages_ + (k - nW);
+        const std::size_t src = imageSource_[g];
+        wP_[k] = wP_[src];
+        wRho_[k] = wRho_[src];
+        wvGhost_[k] = sector_->turned(wvGhost_[src], imageTurn_[g]);
+    }
 }
 
 
@@ -507,6 +662,7 @@ Foam::slurry::particleModels::sph::sph
     bodyForce_(vec3::Zero()),
     hydrostatic_(false),
     surface_(vec3::Zero()),
+    nFluidImages_(0),
     initialised_(false),
     time_(0),
     nEvaluations_(0)
@@ -551,6 +707,27 @@ void Foam::slurry::particleModels::sph::start()
     if (!initialised_)
     {
         layouts_.clear();
+    }
+    if (sector_)
+    {
+        if (set_.found("fluidFraction"))
+        {
+            FatalIOErrorInFunction(sphDict_)
+                << "Entry 'rotationalPeriodicity' in " << sphDict_.name()
+                << ": a sector with a coupling to solids is not supported"
+                << " yet (the solids have no rotational periodicity)"
+                << nl << exit(FatalIOError);
+        }
+        // Particles on or beyond a seam come into the sector
+        vec3* x = set_.position();
+        vec3* v = set_.velocity();
+        vec3* a = set_.get<vec3>("acceleration").begin();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const int k = sector_->wrap(x[i]);
+            v[i] = sector_->turned(v[i], k);
+            a[i] = sector_->turned(a[i], k);
+        }
     }
     makeDummies();
 
@@ -700,6 +877,15 @@ void Foam::slurry::particleModels::sph::evolve
         rho[i] += half*drho[i];
         x[i] += dt*v[i];
         box.wrap(x[i]);
+        if (sector_)
+        {
+            const int k = sector_->wrap(x[i]);
+            if (k != 0)
+            {
+                v[i] = sector_->turned(v[i], k);
+                a[i] = sector_->turned(a[i], k);
+            }
+        }
         vEval_[i] = v[i] + half*a[i];
         rhoEval_[i] = rho[i] + half*drho[i];
     }
@@ -890,6 +1076,11 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << viscousNumber_ << ", force " << forceNumber_ << nl
         << "    rheology            ";
     rheology_->writeInfo(os);
+    if (sector_)
+    {
+        os  << nl << "    periodicity         ";
+        sector_->writeInfo(os);
+    }
     os  << nl << "    walls               " << walls_.size()
         << ", dummy particles to " << wallDepth_ << " m behind each" << nl;
     forAll(walls_, w)
@@ -924,6 +1115,19 @@ bool Foam::slurry::particleModels::sph::loadOnWall
             const wallLoad& l = loads_[w];
             force = l.forcePressure + l.forceViscous;
             torque = l.torquePressure + l.torqueViscous;
+            if (sector_)
+            {
+                // The whole wall: the sum of the sector's turned copies
+                // keeps the components along the axis, times the number
+                // of sectors (about a centre on the axis)
+                const int ax = sector_->axis();
+                const scalar S = sector_->sectors();
+                const scalar fa = force[ax], ta = torque[ax];
+                force = vec3::Zero();
+                torque = vec3::Zero();
+                force[ax] = S*fa;
+                torque[ax] = S*ta;
+            }
             return true;
         }
     }

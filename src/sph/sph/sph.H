@@ -105,6 +105,7 @@ Usage
         hydrostaticSurface  (0 0.04 0);     // optional (2)
         bodyForce           (0 0 0);        // optional [m/s^2], the liquid's,
                                             // added to gravity (e.g. -grad p/rho)
+        rotationalPeriodicity { axis (0 0 1); angle 30; }  // optional (3)
         walls
         {
             floor { type plane; point (0 0 0); normal (0 1 0); }
@@ -118,6 +119,16 @@ Usage
     (2) A fresh start in hydrostatic equilibrium below this point of the
         free surface: p = rho0 g.(x - x_s), the density from the Tait
         equation (times the fluid fraction with a coupling).
+    (3) A sector of the geometry 0 <= theta < angle about the axis (see
+        sectorPeriodicity) stands for the whole: particles leaving
+        through a seam come back through the other, turned, and the
+        neighbour search sees turned images across the seams.  Curved
+        walls give the dummies of one sector (a whole number of spacings
+        per ring); the wall loads written are those of the sector,
+        loadOnWall gives those of the whole wall (the components along
+        the axis times the number of sectors, the others cancel).  In 3D the domain
+        is a box round the sector and the images (to 2h beyond the
+        seams, plus the dummies' depth); not with a coupling yet.
 
 SourceFiles
     sph.C
@@ -134,6 +145,7 @@ SourceFiles
 #include "taitEquation.H"
 #include "rheologyModel.H"
 #include "wall.H"
+#include "sectorPeriodicity.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "PtrList.H"
@@ -249,6 +261,20 @@ private:
         std::vector<scalar> fluidWallDist_;
 
 
+    // Rotational periodicity (optional): images of the fluid and dummy
+    // particles near the seams, made again at every search.  The search
+    // sees [fluid | fluid images | dummies | dummy images]; the dummy
+    // arrays above hold the dummies (wx0_.size() of them) then their
+    // images
+
+        std::unique_ptr<sectorPeriodicity> sector_;
+
+        //- Source (fluid index, then dummy index) and turn of each image
+        std::vector<std::uint32_t> imageSource_;
+        std::vector<int> imageTurn_;
+        std::size_t nFluidImages_;
+
+
     // Neighbour search over fluid and dummies
 
         std::unique_ptr<cellLinkedList> cells_;
@@ -260,6 +286,10 @@ private:
 
         std::vector<vec3> vEval_;
         std::vector<scalar> rhoEval_;
+
+        //- Fluid data with the images appended (rotational periodicity)
+        std::vector<vec3> vAll_;
+        std::vector<scalar> rhoAll_, massAll_, pAll_, muAll_;
 
 
     // State
@@ -283,6 +313,32 @@ private:
         void placeWalls(const scalar t);
 
         void search(const vec3* x);
+
+        //- Fluid particles and their images: the neighbour index below
+        //  which a neighbour is fluid
+        std::size_t nFluidAll() const
+        {
+            return set_.size() + nFluidImages_;
+        }
+
+        //- A fluid field with the values of the images appended (the
+        //  field itself without images)
+        const scalar* withImages
+        (
+            const scalar* f,
+            std::vector<scalar>& all
+        ) const;
+
+        //- Velocities with the images' turned velocities appended
+        const vec3* withImages
+        (
+            const vec3* v,
+            std::vector<vec3>& all
+        ) const;
+
+        //- Dummy images: the pressure, density and no-slip velocity of
+        //  their sources
+        void updateDummyImages();
 
         //- Accelerations and density rates of the state (x, v, rho) at t
         void computeDerivatives

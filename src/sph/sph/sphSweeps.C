@@ -147,6 +147,10 @@ void Foam::slurry::particleModels::sph::dispatch
     const scalar* rho
 )
 {
+    // With rotational periodicity the images' data follow their sources'
+    v = withImages(v, vAll_);
+    rho = withImages(rho, rhoAll_);
+
     if (dim_ == 2)
     {
         const Kernel<2> K(h_);
@@ -179,7 +183,8 @@ void Foam::slurry::particleModels::sph::wallPass
 )
 {
     const std::size_t nF = set_.size();
-    const std::size_t nW = wx_.size();
+    const std::size_t nFA = nFluidAll();
+    const std::size_t nW = wx0_.size();   // (the dummies; images after)
     const domainBox& box = context_.domain;
     const vec3 g = context_.gravity + bodyForce_;   // (per unit mass)
 
@@ -196,25 +201,26 @@ void Foam::slurry::particleModels::sph::wallPass
     {
         P[i] = eos_.pressure(eps ? rhoF[i]/eps[i] : rhoF[i]);
     }
+    const double* PA = withImages(P, pAll_);
 
     #pragma omp parallel for schedule(static) if(nW >= parallelThreshold)
     for (std::size_t w = 0; w < nW; ++w)
     {
-        const std::size_t i = nF + w;
+        const std::size_t i = nFA + w;
         double sumW = 0, sumP = 0;
         vec3 sumV = vec3::Zero();
         vec3 sumRhoR = vec3::Zero();
         for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
         {
             const std::size_t b = list_[k];
-            if (b >= nF)
+            if (b >= nFA)
             {
                 continue;
             }
             const vec3 d = box.separation(allX_[i], allX_[b]);
             const double W = K.W(d.norm());
             sumW += W;
-            sumP += P[b]*W;
+            sumP += PA[b]*W;
             sumV += v[b]*W;
             sumRhoR += rhoF[b]*W*d;
         }
@@ -230,6 +236,10 @@ void Foam::slurry::particleModels::sph::wallPass
         }
         wRho_[w] = eos_.density(wP_[w]);
     }
+    if (sector_)
+    {
+        updateDummyImages();
+    }
 }
 
 
@@ -242,8 +252,9 @@ void Foam::slurry::particleModels::sph::shearRatePass
 )
 {
     const std::size_t nF = set_.size();
+    const std::size_t nFA = nFluidAll();
     const domainBox& box = context_.domain;
-    const double* m = set_.get<double>("mass").begin();
+    const double* m = withImages(set_.get<double>("mass").begin(), massAll_);
     double* gammaDot = set_.get<double>("shearRate").begin();
     const bool correct = gradientCorrection_;
     const bool morrisWall = morrisWallVelocity_;
@@ -262,14 +273,14 @@ void Foam::slurry::particleModels::sph::shearRatePass
             const vec3 gradW = F*d;
             double Vb;
             vec3 vb;
-            if (b < nF)
+            if (b < nFA)
             {
                 Vb = m[b]/rho[b];
                 vb = v[b];
             }
             else
             {
-                const std::size_t w = b - nF;
+                const std::size_t w = b - nFA;
                 Vb = wMass_[w]/wRho_[w];
                 if (morrisWall)
                 {
@@ -325,11 +336,12 @@ void Foam::slurry::particleModels::sph::forcePass
 )
 {
     const std::size_t nF = set_.size();
+    const std::size_t nFA = nFluidAll();
     const domainBox& box = context_.domain;
     const vec3 g = context_.gravity + bodyForce_;   // (per unit mass)
-    const double* m = set_.get<double>("mass").begin();
-    const double* P = set_.get<double>("pressure").begin();
-    const double* mu = set_.get<double>("viscosity").begin();
+    const double* m = withImages(set_.get<double>("mass").begin(), massAll_);
+    const double* P = withImages(set_.get<double>("pressure").begin(), pAll_);
+    const double* mu = withImages(set_.get<double>("viscosity").begin(), muAll_);
     vec3* acc = set_.get<vec3>("acceleration").begin();
     double* drho = set_.get<double>("densityRate").begin();
 
@@ -378,8 +390,8 @@ void Foam::slurry::particleModels::sph::forcePass
                 const double F = K.F(std::sqrt(r2));
                 const vec3 gradW = F*d;
 
-                const bool isWall = (b >= nF);
-                const std::size_t w = b - nF;
+                const bool isWall = (b >= nFA);
+                const std::size_t w = b - nFA;
                 const double mB = isWall ? wMass_[w] : m[b];
                 const double rhoB = isWall ? wRho_[w] : rho[b];
                 const double pB = (isWall ? wP_[w] : P[b])/(rhoB*rhoB);

@@ -19,6 +19,7 @@ Description
       - annulus: rings about the z axis between innerRadius and
         outerRadius (a whole number of rings about dx sqrt(3)/2 apart, or
         'rings' of them evenly, each with round(2 pi r/dx) particles,
+        or over the sector 0 <= theta < 'angle' [deg] only,
         alternate rings staggered: locally hexagonal), in 3D repeated
         along z
         between centre.z + zMin and centre.z + zMax.
@@ -84,7 +85,7 @@ void fillAnnulus
     (
         region,
         {"type", "centre", "innerRadius", "outerRadius", "spacing",
-         "rings", "zMin", "zMax"}
+         "rings", "angle", "zMin", "zMax"}
     );
     const vector c = slurry::input::readVector(region, "centre", "centre [m]");
     const scalar ri =
@@ -134,12 +135,19 @@ void fillAnnulus
             label(1),
             label(std::round((ro - ri)/(dx*std::sqrt(3.0)/2)))
         );
+    // A sector 0 <= theta < angle (rotational periodicity) or the whole
+    const scalar sector =
+        slurry::input::readInRangeOrDefault
+        (
+            region, "angle", SMALL, 360, 360, "sector angle [deg]"
+        )*constant::mathematical::pi/180;
     const scalar dr = (ro - ri)/nr;
     for (label k = 0; k < nr; ++k)
     {
         const scalar r = ri + (k + 0.5)*dr;
-        const label nTheta = label(std::round(constant::mathematical::twoPi*r/dx));
-        const scalar dTheta = constant::mathematical::twoPi/nTheta;
+        const label nTheta =
+            max(label(1), label(std::round(sector*r/dx)));
+        const scalar dTheta = sector/nTheta;
         for (const scalar z : zs)
         {
             for (label j = 0; j < nTheta; ++j)

@@ -38,22 +38,28 @@ Description
     \endverbatim
     (from system/fillDict: #include "../constant/viscometerGeometry").
 
-    Scenes: annulus2D (a cross-section of infinite cylinders) and slab3D
+    Scenes: annulus2D (a cross-section of infinite cylinders), slab3D
     (a slab of the annulus periodic along the axis, slabThickness deep,
     default 10 particle spacings: more than two SPH cut-offs for
-    h <= 2.5 dx).  The bob is centred on the origin, its axis z.
+    h <= 2.5 dx) and sector3D (the slab cut to a sector 0 <= theta <
+    sectorAngle, rotationally periodic: sphOptions holds the
+    rotationalPeriodicity entry for sphProperties, included there as
+    '$:viscometer.sphOptions;'; by default the narrowest sector with
+    360/angle a divisor of 360 whose arc at the bob spans three gaps).
+    The bob is centred on the origin, its axis z.
 
 Usage
     \b viscometerSetup [-case dir]
 
     constant/viscometerProperties (entries used here):
     \verbatim
-        scene        annulus2D;     // annulus2D slab3D
+        scene        annulus2D;     // annulus2D slab3D sector3D
         innerRadius  0.01333;       // bob [m]
         outerRadius  0.014459;      // cup [m]
         length       0.04;          // immersed bob length [m]
         resolution   10;            // particles across the gap, default 10
-        slabThickness 0.001;        // slab3D only [m], optional
+        slabThickness 0.001;        // slab3D, sector3D [m], optional
+        sectorAngle  15;            // sector3D [deg], optional
         speeds       (3.5 ... 350); // [rpm]: the fastest sets c0
         bobWall      bob;           // optional, default bob
         solidsMassFraction 0.3;     // optional, default 0 (pure liquid)
@@ -147,13 +153,13 @@ int main(int argc, char *argv[])
     (
         dict, "scene", {"annulus2D", "slab3D", "sector3D", "cupAndBob3D"}
     );
-    if (scene == "sector3D" || scene == "cupAndBob3D")
+    if (scene == "cupAndBob3D")
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'scene " << scene << "' in dictionary " << dict.name()
-            << ": viscometerSetup builds annulus2D and slab3D scenes; the"
-            << " sector needs rotational periodicity and the cup-and-bob"
-            << " scene a free surface, which the solver does not have yet"
+            << ": viscometerSetup builds annulus2D, slab3D and sector3D"
+            << " scenes; the cup-and-bob scene needs a free surface and the"
+            << " bob's end, which the solver does not have yet"
             << nl << exit(FatalIOError);
     }
     const scalar Ri =
@@ -194,7 +200,8 @@ int main(int argc, char *argv[])
     const scalar half = Ro + margin;
     const scalar V = maxRpm*constant::mathematical::twoPi/60*Ri;
 
-    const bool slab = (scene == "slab3D");
+    const bool sector = (scene == "sector3D");
+    const bool slab = (scene == "slab3D") || sector;   // (periodic along z)
     scalar depth = 0;
     if (slab)
     {
@@ -204,6 +211,60 @@ int main(int argc, char *argv[])
         );
         // A whole number of layers
         depth = max(label(1), label(std::round(depth/dx)))*dx;
+    }
+
+    // The sector: 360/angle a whole number; by default the narrowest
+    // sector of a divisor of 360 whose arc at the bob spans three gaps
+    // (the flow does not vary round the axis, the seams are periodic)
+    scalar angle = 360;
+    if (sector)
+    {
+        const scalar pi = constant::mathematical::pi;
+        label S = 2;
+        for (label k = 2; k <= 360; ++k)
+        {
+            if (360 % k == 0 && 2*pi*Ri/k >= 3*(Ro - Ri))
+            {
+                S = k;
+            }
+        }
+        angle = 360.0/S;
+        if (dict.found("sectorAngle"))
+        {
+            angle = slurry::input::readInRange
+            (
+                dict, "sectorAngle", SMALL, 180, "sector angle [deg]"
+            );
+        }
+    }
+
+    // Domain: round the annulus (margin for the dummies), or a box round
+    // the sector and its images beyond the seams
+    scalar xMin = -half, xMax = half, yMin = -half, yMax = half;
+    if (sector)
+    {
+        const scalar pi = constant::mathematical::pi;
+        const scalar rIn = max(Ri - margin, 0.0);
+        const scalar spread = margin/max(rIn, margin);   // [rad] beyond a seam
+        const scalar a0 = -spread, a1 = angle*pi/180 + spread;
+        xMin = yMin = GREAT;
+        xMax = yMax = -GREAT;
+        const label n = 720;
+        for (label k = 0; k <= n; ++k)
+        {
+            const scalar a = a0 + (a1 - a0)*k/n;
+            for (const scalar r : {rIn, half})
+            {
+                xMin = min(xMin, r*std::cos(a));
+                xMax = max(xMax, r*std::cos(a));
+                yMin = min(yMin, r*std::sin(a));
+                yMax = max(yMax, r*std::sin(a));
+            }
+        }
+        xMin -= margin;
+        xMax += margin;
+        yMin -= margin;
+        yMax += margin;
     }
 
     const fileName file = runTime.path()/runTime.constant()/"viscometerGeometry";
@@ -238,9 +299,9 @@ int main(int argc, char *argv[])
             << "    dimension       " << (slab ? 3 : 2) << ";" << nl
             << "    domain" << nl << "    {" << nl
             << "        min         ";
-        writeVector(os, -half, -half, 0);
+        writeVector(os, xMin, yMin, 0);
         os  << ";" << nl << "        max         ";
-        writeVector(os, half, half, depth);
+        writeVector(os, xMax, yMax, depth);
         os  << ";" << nl
             << "        periodic    (" << (slab ? "z" : "") << ");" << nl
             << "    }" << nl
@@ -249,6 +310,13 @@ int main(int argc, char *argv[])
             << "    referenceVelocity " << V << ";   // bob rim speed at "
             << maxRpm << " rpm" << nl
             << "    solidsMassFraction " << c << ";" << nl
+            << "    sphOptions" << nl << "    {" << nl;
+        if (sector)
+        {
+            os  << "        rotationalPeriodicity { axis (0 0 1); angle "
+                << angle << "; }" << nl;
+        }
+        os  << "    }" << nl
             << "    sphWalls" << nl << "    {" << nl;
         writeCylinder(os, bobWall, Ri, "outside", bobWall, word::null);
         writeCylinder(os, "cup", Ro, "inside", word::null, word::null);
@@ -260,6 +328,10 @@ int main(int argc, char *argv[])
             << "            innerRadius " << Ri << ";" << nl
             << "            outerRadius " << Ro << ";" << nl
             << "            spacing     " << dx << ";" << nl;
+        if (sector)
+        {
+            os  << "            angle       " << angle << ";" << nl;
+        }
         if (slab)
         {
             os  << "            zMin        0;" << nl
@@ -399,6 +471,10 @@ int main(int argc, char *argv[])
     if (slab)
     {
         Info<< ", slab " << depth << " m deep";
+    }
+    if (sector)
+    {
+        Info<< ", sector of " << angle << " deg";
     }
     Info<< nl << "Reference velocity " << V << " m/s (" << maxRpm
         << " rpm)" << nl << "Wrote " << file << nl << "End" << nl << endl;

@@ -104,12 +104,19 @@ void Foam::slurry::walls::cylinder::dummyParticles
         {
             break;
         }
-        const label nTheta =
-            std::max(label(3), label(std::round(constant::mathematical::twoPi*r/dx)));
+        // (with sectors: the rings of one sector, a whole number of
+        // spacings in it)
+        const label m = std::max(label(1), layout.sectors);
+        const label nSector = std::max
+        (
+            label(m > 1 ? 1 : 3),
+            label(std::round(constant::mathematical::twoPi*r/(dx*m)))
+        );
+        const label nTheta = m*nSector;
         const scalar dTheta = constant::mathematical::twoPi/nTheta;
         for (const scalar z : zs)
         {
-            for (label k = 0; k < nTheta; ++k)
+            for (label k = 0; k < nSector; ++k)
             {
                 // Stagger alternate layers by half a spacing
                 const scalar theta = (k + 0.5*(layer % 2))*dTheta;

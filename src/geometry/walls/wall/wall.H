@@ -64,13 +64,17 @@ public:
     //  the first layer lies 'firstDepth' behind the wall, the next ones
     //  'spacing' apart; 'offset' places the lattice along the tangential
     //  axes (fraction of dx); 'stagger' shifts alternate layers by dx/2
-    //  (hexagonal packing)
+    //  (hexagonal packing); 'sectors' > 1 asks a curved wall for the
+    //  dummies of one sector 0 <= theta < 2 pi/sectors only, each ring
+    //  holding a whole number of spacings in it (rotational periodicity;
+    //  set by the model, not stored)
     struct dummyLayout
     {
         scalar spacing;
         scalar firstDepth;
         vec3 offset;
         bool stagger;
+        label sectors = 1;
     };
 
 
