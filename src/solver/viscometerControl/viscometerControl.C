@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "viscometerControl.H"
+#include "viscometerSpec.H"
 #include "inputChecks.H"
 #include "Time.H"
 #include "OSspecific.H"
@@ -110,16 +111,9 @@ Foam::slurry::viscometerControl::viscometerControl
             IOobject::NO_WRITE
         )
     ),
-    scene_
-    (
-        input::readChoice
-        (
-            dict_, "scene", {"annulus2D", "slab3D", "sector3D", "cupAndBob3D"}
-        )
-    ),
-    innerRadius_(input::readPositive(dict_, "innerRadius", "bob radius [m]")),
-    outerRadius_(input::readPositive(dict_, "outerRadius", "cup radius [m]")),
-    length_(input::readPositive(dict_, "length", "immersed bob length [m]")),
+    innerRadius_(0),
+    outerRadius_(0),
+    length_(0),
     rampTime_
     (
         input::readNonNegative(dict_, "rampTime", "ramp time [s]")
@@ -147,6 +141,16 @@ Foam::slurry::viscometerControl::viscometerControl
     stage_(0),
     stageStart_(0)
 {
+    // The description with its defaults (the reader viscometerSetup and
+    // flowCurve use as well)
+    const viscometer::viscometerSpec spec =
+        viscometer::readViscometerSpec(runTime.path());
+    scene_ = spec.scene;
+    innerRadius_ = spec.innerRadius;
+    outerRadius_ = spec.outerRadius;
+    length_ = spec.length;
+    rpm_ = spec.speeds;
+
     input::checkEntries
     (
         dict_,
@@ -173,34 +177,6 @@ Foam::slurry::viscometerControl::viscometerControl
         steady, "windowFactor", 0.5,
         "averaging window over the viscous relaxation time [-]"
     );
-
-    if (!(outerRadius_ > innerRadius_))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'outerRadius' " << outerRadius_ << " in dictionary "
-            << dict_.name() << " must exceed 'innerRadius' " << innerRadius_
-            << nl << exit(FatalIOError);
-    }
-
-    const scalarList speeds(dict_.get<scalarList>("speeds"));
-    if (speeds.empty())
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'speeds' in dictionary " << dict_.name()
-            << " is empty: give the bob speeds in rpm" << nl
-            << exit(FatalIOError);
-    }
-    for (const scalar s : speeds)
-    {
-        if (!(s > 0))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry 'speeds' in dictionary " << dict_.name()
-                << " has the speed " << s << ": speeds must be > 0 rpm"
-                << nl << exit(FatalIOError);
-        }
-        rpm_.push_back(s);
-    }
 
     if (scene_ == "annulus2D")
     {

@@ -46,10 +46,10 @@ Usage
     flowCurve read the geometry entries too):
     \verbatim
         scene        annulus2D;   // annulus2D slab3D sector3D
-        innerRadius  0.01333;     // bob [m]
-        outerRadius  0.014459;    // cup [m]
-        length       0.04;        // immersed bob length [m]
-        speeds       (3.5 6.76 13.05 25.2 48.7 94 181.5 350);   // [rpm]
+        innerRadius  0.01333;     // bob [m]          (1)
+        outerRadius  0.014459;    // cup [m]          (1)
+        length       0.04;        // immersed bob length [m] (1)
+        speeds       (3.5 6.76 13.05 25.2 48.7 94 181.5 350);   // [rpm] (1)
         rampTime     0.005;       // [s]
         bobWall      bob;         // wall (and drive) name, default bob
         steadyState
@@ -60,6 +60,9 @@ Usage
             maxTime      0.5;     // [s] per speed after the ramp
         }
     \endverbatim
+    (1) Optional: DIN 53019 proportions and the paper's eight speeds by
+        default (viscometerSpec, the reader of viscometerSetup and
+        flowCurve too).
 
 SourceFiles
     viscometerControl.C

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "flowCurveSettings.H"
+#include "viscometerSpec.H"
 #include "inputChecks.H"
 #include "IOstreams.H"
 
@@ -11,24 +12,20 @@
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 Foam::slurry::viscometer::flowCurveSettings
-Foam::slurry::viscometer::readFlowCurveSettings(const dictionary& dict)
+Foam::slurry::viscometer::readFlowCurveSettings
+(
+    const dictionary& dict,
+    const double solidsDiameter
+)
 {
     flowCurveSettings s;
 
+    // (the viscometer's one reader: DIN proportions for what is missing)
+    const viscometerSpec spec = readViscometerGeometry(dict, solidsDiameter);
     couetteGeometry& g = s.geometry;
-    g.innerRadius = input::readPositive(dict, "innerRadius", "bob radius [m]");
-    g.outerRadius = input::readPositive(dict, "outerRadius", "cup radius [m]");
-    g.length =
-        input::readPositive(dict, "length", "immersed bob length [m]");
-    if (!(g.outerRadius > g.innerRadius))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entries 'innerRadius' " << g.innerRadius
-            << " and 'outerRadius' " << g.outerRadius
-            << " in dictionary " << dict.name()
-            << ": the cup radius outerRadius must be > the bob radius"
-            << " innerRadius" << nl << exit(FatalIOError);
-    }
+    g.innerRadius = spec.innerRadius;
+    g.outerRadius = spec.outerRadius;
+    g.length = spec.length;
 
     s.shearRate = shearRateMethod::krieger;
     s.shearRateDefaulted = true;

@@ -16,7 +16,9 @@ Description
 
     Bad values stop with a FatalIOError naming the file, the entry and
     what was expected: radii and length > 0, outerRadius > innerRadius,
-    shearRate one of newtonian, krieger; K, n > 0.
+    shearRate one of newtonian, krieger; K, n > 0.  Missing radii and
+    length take the DIN 53019 proportions (viscometerSpec, the reader
+    the set-up and the solver use as well).
 
 Usage
     In constant/viscometerProperties:
@@ -38,9 +40,9 @@ Usage
 
     \table
         Property    | Description                       | Required | Default
-        innerRadius | bob radius [m], > 0               | yes      |
-        outerRadius | cup radius [m], > innerRadius     | yes      |
-        length      | immersed bob length [m], > 0      | yes      |
+        innerRadius | bob radius [m], > 0               | no       | (2)
+        outerRadius | cup radius [m], > innerRadius     | no       | 1.0847 Ri
+        length      | immersed bob length [m], > 0      | no       | 3 Ri
         flowCurve   | sub-dictionary of the analysis    | no       |
         shearRate   | krieger or newtonian              | no       | krieger
         reference   | power law to compare with: K, n   | no       | none
@@ -48,6 +50,8 @@ Usage
         n           | flow behaviour index [-], > 0     | (1)      |
     \endtable
     (1) Required in reference.
+    (2) outerRadius/1.0847, or without either radius 13.33 mm (at least
+        5 solids diameters across the gap).
 
 SourceFiles
     flowCurveSettings.C
@@ -90,8 +94,13 @@ struct flowCurveSettings
 };
 
 
-//- Read from the contents of constant/viscometerProperties
-flowCurveSettings readFlowCurveSettings(const dictionary& dict);
+//- Read from the contents of constant/viscometerProperties; the solids'
+//  diameter (0: none) sets the default radii as in viscometerSpec
+flowCurveSettings readFlowCurveSettings
+(
+    const dictionary& dict,
+    const double solidsDiameter = 0
+);
 
 //- Print every effective value, defaults marked
 void writeInfo(Ostream& os, const flowCurveSettings& settings);

@@ -113,10 +113,6 @@ TEST(flowCurveSettings, badValuesNameTheEntry)
     const struct { std::string text; const char* parts[3]; } cases[] =
     {
         {
-            "outerRadius 0.014459; length 0.04;",
-            {"'innerRadius'", "Missing", ""}
-        },
-        {
             "innerRadius -0.01333; outerRadius 0.014459; length 0.04;",
             {"Entry 'innerRadius'", "> 0", "bob radius"}
         },

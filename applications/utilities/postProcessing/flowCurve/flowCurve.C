@@ -119,6 +119,7 @@ See also
 #include "IFstream.H"
 #include "OSspecific.H"
 #include "flowCurveSettings.H"
+#include "viscometerSpec.H"
 #include "flowCurveAnalysis.H"
 #include "powerLawFit.H"
 #include "steadyTorqueFile.H"
@@ -526,7 +527,18 @@ int main(int argc, char *argv[])
     Info<< "Reading " << propsFile << nl;
     IFstream propsStream(propsFile);
     const dictionary props(propsStream);
-    const flowCurveSettings s = readFlowCurveSettings(props);
+    const scalar solidsFraction =
+        props.getOrDefault<scalar>("solidsMassFraction", 0);
+    const flowCurveSettings s = readFlowCurveSettings
+    (
+        props,
+        solidsFraction > 0
+      ? solidsDiameter
+        (
+            casePath, props.getOrDefault<word>("solidsSet", "solids")
+        )
+      : 0
+    );
     writeInfo(Info, s);
 
     // Steady torques

@@ -54,18 +54,22 @@ Usage
     constant/viscometerProperties (entries used here):
     \verbatim
         scene        annulus2D;     // annulus2D slab3D sector3D
-        innerRadius  0.01333;       // bob [m]
-        outerRadius  0.014459;      // cup [m]
-        length       0.04;          // immersed bob length [m]
+        innerRadius  0.01333;       // bob [m]                   (1)
+        outerRadius  0.014459;      // cup [m]                   (1)
+        length       0.04;          // immersed bob length [m]   (1)
         resolution   10;            // particles across the gap, default 10
         slabThickness 0.001;        // slab3D, sector3D [m], optional
         sectorAngle  15;            // sector3D [deg], optional
-        speeds       (3.5 ... 350); // [rpm]: the fastest sets c0
+        speeds       (3.5 ... 350); // [rpm]: the fastest sets c0 (1)
         bobWall      bob;           // optional, default bob
         solidsMassFraction 0.3;     // optional, default 0 (pure liquid)
         solidsSet    solids;        // optional, default solids
         wallMaterial steel;         // optional, default steel (demProperties)
     \endverbatim
+    (1) Optional: DIN 53019 / ISO 3219 proportions (Ro/Ri 1.0847, L 3 Ri,
+        bob 13.33 mm or five solids diameters across the gap) and the
+        paper's eight speeds, from the reader the solver and flowCurve
+        share (viscometerSpec).
 
 \*---------------------------------------------------------------------------*/
 
@@ -75,6 +79,7 @@ Usage
 #include "OFstream.H"
 #include "mathematicalConstants.H"
 #include "inputChecks.H"
+#include "viscometerSpec.H"
 
 using namespace Foam;
 
@@ -149,10 +154,13 @@ int main(int argc, char *argv[])
         )
     );
 
-    const word scene = slurry::input::readChoice
-    (
-        dict, "scene", {"annulus2D", "slab3D", "sector3D", "cupAndBob3D"}
-    );
+    // The description, DIN 53019 proportions for what is missing (the
+    // reader of the solver and flowCurve too); with solids the default
+    // radii keep five diameters across the gap, known once demProperties
+    // can be read (it includes the geometry written below)
+    namespace vm = slurry::viscometer;
+    vm::viscometerSpec spec = vm::readViscometerSpec(dict, 0);
+    const word scene = spec.scene;
     if (scene == "cupAndBob3D")
     {
         FatalIOErrorInFunction(dict)
@@ -162,110 +170,95 @@ int main(int argc, char *argv[])
             << " bob's end, which the solver does not have yet"
             << nl << exit(FatalIOError);
     }
-    const scalar Ri =
-        slurry::input::readPositive(dict, "innerRadius", "bob radius [m]");
-    const scalar Ro =
-        slurry::input::readPositive(dict, "outerRadius", "cup radius [m]");
-    if (!(Ro > Ri))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'outerRadius' " << Ro << " in dictionary " << dict.name()
-            << " must exceed 'innerRadius' " << Ri << nl
-            << exit(FatalIOError);
-    }
-    slurry::input::readPositive(dict, "length", "immersed bob length [m]");
-    const label resolution =
-        dict.found("resolution")
-      ? slurry::input::readLabelAtLeast
-        (
-            dict, "resolution", 4, "particles across the gap"
-        )
-      : 10;
-    const scalarList speeds(dict.get<scalarList>("speeds"));
-    scalar maxRpm = 0;
-    for (const scalar s : speeds)
-    {
-        maxRpm = max(maxRpm, s);
-    }
-    if (!(maxRpm > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'speeds' in dictionary " << dict.name()
-            << " has no positive speed [rpm]" << nl << exit(FatalIOError);
-    }
     const word bobWall = dict.getOrDefault<word>("bobWall", "bob");
-
-    const scalar dx = (Ro - Ri)/resolution;
-    const scalar margin = 8*dx;
-    const scalar half = Ro + margin;
-    const scalar V = maxRpm*constant::mathematical::twoPi/60*Ri;
-
     const bool sector = (scene == "sector3D");
     const bool slab = (scene == "slab3D") || sector;   // (periodic along z)
-    scalar depth = 0;
-    if (slab)
-    {
-        depth = slurry::input::readPositiveOrDefault
-        (
-            dict, "slabThickness", 10*dx, "slab thickness [m]"
-        );
-        // A whole number of layers
-        depth = max(label(1), label(std::round(depth/dx)))*dx;
-    }
 
-    // The sector: 360/angle a whole number; by default the narrowest
-    // sector of a divisor of 360 whose arc at the bob spans three gaps
-    // (the flow does not vary round the axis, the seams are periodic)
-    scalar angle = 360;
-    if (sector)
+    // The geometry of the description
+    scalar Ri = 0, Ro = 0, dx = 0, margin = 0, half = 0, V = 0, maxRpm = 0;
+    scalar depth = 0, angle = 360;
+    scalar xMin = 0, xMax = 0, yMin = 0, yMax = 0;
+    label resolution = 0;
+    auto derive = [&]()
     {
         const scalar pi = constant::mathematical::pi;
-        label S = 2;
-        for (label k = 2; k <= 360; ++k)
+        Ri = spec.innerRadius;
+        Ro = spec.outerRadius;
+        resolution = spec.resolution;
+        maxRpm = 0;
+        for (const scalar v : spec.speeds)
         {
-            if (360 % k == 0 && 2*pi*Ri/k >= 3*(Ro - Ri))
-            {
-                S = k;
-            }
+            maxRpm = max(maxRpm, v);
         }
-        angle = 360.0/S;
-        if (dict.found("sectorAngle"))
+        dx = (Ro - Ri)/resolution;
+        margin = 8*dx;
+        half = Ro + margin;
+        V = maxRpm*constant::mathematical::twoPi/60*Ri;
+
+        if (slab)
         {
-            angle = slurry::input::readInRange
+            depth = slurry::input::readPositiveOrDefault
             (
-                dict, "sectorAngle", SMALL, 180, "sector angle [deg]"
+                dict, "slabThickness", 10*dx, "slab thickness [m]"
             );
+            // A whole number of layers
+            depth = max(label(1), label(std::round(depth/dx)))*dx;
         }
-    }
 
-    // Domain: round the annulus (margin for the dummies), or a box round
-    // the sector and its images beyond the seams
-    scalar xMin = -half, xMax = half, yMin = -half, yMax = half;
-    if (sector)
-    {
-        const scalar pi = constant::mathematical::pi;
-        const scalar rIn = max(Ri - margin, 0.0);
-        const scalar spread = margin/max(rIn, margin);   // [rad] beyond a seam
-        const scalar a0 = -spread, a1 = angle*pi/180 + spread;
-        xMin = yMin = GREAT;
-        xMax = yMax = -GREAT;
-        const label n = 720;
-        for (label k = 0; k <= n; ++k)
+        // The sector: 360/angle a whole number; by default the narrowest
+        // sector of a divisor of 360 whose arc at the bob spans three gaps
+        // (the flow does not vary round the axis, the seams are periodic)
+        angle = 360;
+        if (sector)
         {
-            const scalar a = a0 + (a1 - a0)*k/n;
-            for (const scalar r : {rIn, half})
+            label S = 2;
+            for (label k = 2; k <= 360; ++k)
             {
-                xMin = min(xMin, r*std::cos(a));
-                xMax = max(xMax, r*std::cos(a));
-                yMin = min(yMin, r*std::sin(a));
-                yMax = max(yMax, r*std::sin(a));
+                if (360 % k == 0 && 2*pi*Ri/k >= 3*(Ro - Ri))
+                {
+                    S = k;
+                }
+            }
+            angle = 360.0/S;
+            if (dict.found("sectorAngle"))
+            {
+                angle = slurry::input::readInRange
+                (
+                    dict, "sectorAngle", SMALL, 180, "sector angle [deg]"
+                );
             }
         }
-        xMin -= margin;
-        xMax += margin;
-        yMin -= margin;
-        yMax += margin;
-    }
+
+        // Domain: round the annulus (margin for the dummies), or a box
+        // round the sector and its images beyond the seams
+        xMin = yMin = -half;
+        xMax = yMax = half;
+        if (sector)
+        {
+            const scalar rIn = max(Ri - margin, 0.0);
+            const scalar spread = margin/max(rIn, margin);  // [rad] past a seam
+            const scalar a0 = -spread, a1 = angle*pi/180 + spread;
+            xMin = yMin = GREAT;
+            xMax = yMax = -GREAT;
+            const label n = 720;
+            for (label k = 0; k <= n; ++k)
+            {
+                const scalar a = a0 + (a1 - a0)*k/n;
+                for (const scalar r : {rIn, half})
+                {
+                    xMin = min(xMin, r*std::cos(a));
+                    xMax = max(xMax, r*std::cos(a));
+                    yMin = min(yMin, r*std::sin(a));
+                    yMax = max(yMax, r*std::sin(a));
+                }
+            }
+            xMin -= margin;
+            xMax += margin;
+            yMin -= margin;
+            yMax += margin;
+        }
+    };
+    derive();
 
     const fileName file = runTime.path()/runTime.constant()/"viscometerGeometry";
     const scalar c = slurry::input::readInRangeOrDefault
@@ -406,6 +399,9 @@ int main(int argc, char *argv[])
 
         const scalar pi = constant::mathematical::pi;
         const scalar d = 2*R;
+        spec = vm::readViscometerSpec(dict, d);
+        derive();
+        vm::writeInfo(Info, spec);
         solids.d = d;
         solids.depth = 2*d/3;
         const scalar phi = (c/rhoS)/(c/rhoS + (1 - c)/rhoL);
@@ -465,6 +461,10 @@ int main(int argc, char *argv[])
             << " fraction " << solids.phi << nl;
     }
 
+    if (!(c > 0))
+    {
+        vm::writeInfo(Info, spec);
+    }
     Info<< "Viscometer " << scene << ": bob " << Ri << " m, cup " << Ro
         << " m, " << resolution << " particles across the gap (spacing "
         << dx << " m)";
