@@ -13,11 +13,32 @@
     #include <omp.h>
 #endif
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Whether a pair has a history (as isZero(0): -0 counts as 0, NaN not)
+inline bool hasHistory
+(
+    const Foam::slurry::vec3& S,
+    const Foam::slurry::vec3& M
+)
+{
+    return
+        S[0] != 0 || S[1] != 0 || S[2] != 0
+     || M[0] != 0 || M[1] != 0 || M[2] != 0;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::slurry::dem::pairContactList::pairContactList(const std::string& name)
 :
     state_(name),
+    saved_(name),
     built_(false),
     nBuilds_(0),
     nCarried_(0)
@@ -31,6 +52,7 @@ Foam::slurry::dem::pairContactList::pairContactList(const std::string& name)
     state_.add<std::int64_t>("idJ", restart, -1);
     state_.add<vec3>("tangentialOverlap", restart, vec3::Zero());
     state_.add<vec3>("rollingTorque", restart, vec3::Zero());
+    saved_ = state_;
 }
 
 
@@ -59,6 +81,44 @@ std::size_t Foam::slurry::dem::pairContactList::nWithHistory() const
         count += (!S[k].isZero(0) || !M[k].isZero(0));
     }
     return count;
+}
+
+
+Foam::slurry::particleSet&
+Foam::slurry::dem::pairContactList::checkpointState()
+{
+    if (!built_)
+    {
+        return state_;
+    }
+
+    const std::size_t np = state_.size();
+    const std::int64_t* I = state_.get<std::int64_t>("idI").begin();
+    const std::int64_t* J = state_.get<std::int64_t>("idJ").begin();
+    const vec3* S = tangentialOverlap();
+    const vec3* M = rollingTorque();
+
+    // One pass, appending (the backup of the solver asks every step)
+    std::vector<std::int64_t>& sI = saved_.get<std::int64_t>("idI").values();
+    std::vector<std::int64_t>& sJ = saved_.get<std::int64_t>("idJ").values();
+    std::vector<vec3>& sS = saved_.get<vec3>("tangentialOverlap").values();
+    std::vector<vec3>& sM = saved_.get<vec3>("rollingTorque").values();
+    sI.clear();
+    sJ.clear();
+    sS.clear();
+    sM.clear();
+    for (std::size_t k = 0; k < np; ++k)
+    {
+        if (hasHistory(S[k], M[k]))
+        {
+            sI.push_back(I[k]);
+            sJ.push_back(J[k]);
+            sS.push_back(S[k]);
+            sM.push_back(M[k]);
+        }
+    }
+    saved_.resize(sI.size());
+    return saved_;
 }
 
 

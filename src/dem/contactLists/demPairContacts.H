@@ -23,10 +23,15 @@ Description
 
     Storage is a particleSet (state()), one entry per pair: idI, idJ
     (particle ids, int64) and tangentialOverlap, rollingTorque (vec3) of
-    i's side (j's is the opposite).  It is saved in checkpoints as the
-    model's state set.  A rebuild carries the history of every pair that
-    is still listed over by particle id, so neither the solver's sorting
-    nor a restart loses a contact.
+    i's side (j's is the opposite).  A rebuild carries the history of
+    every pair that is still listed over by particle id, so neither a
+    reordering of the particles nor a restart loses a contact.
+
+    Checkpoints hold checkpointState(): the pairs with a non-zero history
+    only, in list order.  They are all that a rebuild carries; the other
+    listed pairs depend on when the list was last built, which a restart
+    changes (it builds at the restart time), so without them a restarted
+    run writes the same checkpoints as an uninterrupted one, bit for bit.
 
 SourceFiles
     demPairContacts.C
@@ -54,8 +59,11 @@ class pairContactList
 {
     // Private data
 
-        //- Pairs and their histories, by particle id (the saved state)
+        //- Pairs and their histories, by particle id
         particleSet state_;
+
+        //- The pairs of state_ with a history (checkpointState())
+        particleSet saved_;
 
         //- Index pairs (valid while built)
         std::vector<std::uint32_t> first_;
@@ -139,6 +147,15 @@ public:
 
         //- Number of pairs with a non-zero history
         std::size_t nWithHistory() const;
+
+        //- Whether the list has been built (the state follows it)
+        bool built() const { return built_; }
+
+        //- The set a checkpoint saves or loads: before the first build
+        //  the state itself (a checkpoint is read into it, the first build
+        //  carries its histories), afterwards the pairs of the state with
+        //  a non-zero history, copied in list order at this call
+        particleSet& checkpointState();
 
 
     // Edit

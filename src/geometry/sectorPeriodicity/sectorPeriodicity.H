@@ -77,9 +77,6 @@ private:
         //- Angle of x about the axis, in [0, 2 pi)
         scalar theta(const vec3& x) const;
 
-        //- Distance of x from the sector (0 inside)
-        scalar distanceToSector(const vec3& x) const;
-
 
 public:
 
@@ -127,6 +124,9 @@ public:
 
         //- Is the point inside the sector (0 <= theta < angle)?
         bool inside(const vec3& x) const { return theta(x) < angle_; }
+
+        //- Distance of x from the sector (0 inside)
+        scalar distanceToSector(const vec3& x) const;
 
 
     // Output

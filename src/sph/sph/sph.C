@@ -9,6 +9,7 @@
 #include "OSspecific.H"
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -66,7 +67,7 @@ void Foam::slurry::particleModels::sph::readSettings()
             "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
             "walls", "viscousCalibration", "wallVelocity",
             "hydrostaticSurface", "wallRepulsion", "bodyForce",
-            "rotationalPeriodicity"
+            "rotationalPeriodicity", "neighbourSkin"
         }
     );
     if (const dictionary* r = d.findDict("rotationalPeriodicity"))
@@ -211,6 +212,11 @@ void Foam::slurry::particleModels::sph::readSettings()
         wallDepth_ =
             dx_*input::readLabelAtLeast(d, "wallLayers", 1, "wall layers");
     }
+    skinByH_ = input::readInRangeOrDefault
+    (
+        d, "neighbourSkin", 0, 2, 0.3, "Verlet skin of the neighbour list over h"
+    );
+
     loadInterval_ = 1;
     if (const dictionary* wl = d.findDict("wallLoads"))
     {
@@ -313,6 +319,8 @@ void Foam::slurry::particleModels::sph::makeDummies()
         wDist_[k] = -walls_[wWall_[k]].signedDistance0(wx0_[k]);
     }
     wx_ = wx0_;
+    wTurn_.assign(nW, 0);
+    rebuild_ = true;
     wv_.assign(nW, vec3::Zero());
     wa_.assign(nW, vec3::Zero());
     wvGhost_.assign(nW, vec3::Zero());
@@ -329,6 +337,7 @@ void Foam::slurry::particleModels::sph::makeDummies()
 void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
 {
     poses_.resize(walls_.size());
+    bool turned = false;
     forAll(walls_, w)
     {
         const wallMotion& m = walls_[w].motion();
@@ -340,7 +349,7 @@ void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
         const wallMotion::pose& p = poses_[w];
         const vec3 o0 = m.origin();
         const std::size_t n = wx0_.size();   // (not the images)
-        #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
+        #pragma omp parallel for reduction(||:turned) schedule(static) if(n >= parallelThreshold)
         for (std::size_t k = 0; k < n; ++k)
         {
             if (wWall_[k] != w)
@@ -351,11 +360,21 @@ void Foam::slurry::particleModels::sph::placeWalls(const scalar t)
             context_.domain.wrap(wx_[k]);
             if (sector_)
             {
-                sector_->wrap(wx_[k]);
+                const int turn = sector_->wrap(wx_[k]);
+                if (turn != wTurn_[k])
+                {
+                    wTurn_[k] = turn;
+                    turned = true;
+                }
             }
             wv_[k] = p.velocityAt(wx_[k]);
             wa_[k] = p.accelerationAt(wx_[k]);
         }
+    }
+    if (turned)
+    {
+        // A dummy came into the sector through a seam: its images change
+        rebuild_ = true;
     }
 }
 
@@ -379,25 +398,63 @@ void Foam::slurry::particleModels::sph::wallDistances(const scalar t)
 }
 
 
-void Foam::slurry::particleModels::sph::search(const vec3* x)
+void Foam::slurry::particleModels::sph::placeImages(const vec3* x)
+{
+    const std::size_t nF = set_.size();
+    const std::size_t nW = wx0_.size();
+    const std::size_t nWI = wx_.size() - nW;
+    const std::size_t nFA = nF + nFluidImages_;
+
+    // Dummy images: turned copies of their sources' prescribed motion
+    // (the pressure and no-slip velocity follow after the wall pass)
+    for (std::size_t g = 0; g < nWI; ++g)
+    {
+        const std::size_t k = nW + g;
+        const std::size_t src = imageSource_[nFluidImages_ + g];
+        const int turn = imageTurn_[nFluidImages_ + g];
+        wx_[k] = sector_->origin() + sector_->turned(wx_[src] - sector_->origin(), turn);
+        wv_[k] = sector_->turned(wv_[src], turn);
+        wa_[k] = sector_->turned(wa_[src], turn);
+    }
+
+    allX_.resize(nFA + nW + nWI);
+    vec3* all = allX_.data();
+    #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
+    for (std::size_t i = 0; i < nF; ++i)
+    {
+        all[i] = x[i];
+    }
+    for (std::size_t g = 0; g < nFluidImages_; ++g)
+    {
+        all[nF + g] =
+            sector_->origin()
+          + sector_->turned(x[imageSource_[g]] - sector_->origin(), imageTurn_[g]);
+    }
+    std::copy(wx_.begin(), wx_.end(), all + nFA);
+}
+
+
+void Foam::slurry::particleModels::sph::buildList(const vec3* x)
 {
     const std::size_t nF = set_.size();
     const std::size_t nW = wx0_.size();
 
+    // Images of the particles to 2h + skin from the sector: with no
+    // particle moving more than skin/2 before the next build, they hold
+    // every image within 2h of it until then
     imageSource_.clear();
     imageTurn_.clear();
     nFluidImages_ = 0;
     std::size_t nWI = 0;
     if (sector_)
     {
-        sector_->images(x, nF, 2*h_, imageSource_, imageTurn_);
+        const scalar rc = 2*h_ + list_->skin();
+        sector_->images(x, nF, rc, imageSource_, imageTurn_);
         nFluidImages_ = imageSource_.size();
-        sector_->images(wx_.data(), nW, 2*h_, imageSource_, imageTurn_);
+        sector_->images(wx_.data(), nW, rc, imageSource_, imageTurn_);
         nWI = imageSource_.size() - nFluidImages_;
     }
 
-    // Dummy images: turned copies of their sources' prescribed motion
-    // (the pressure and no-slip velocity follow after the wall pass)
     for (auto* f : {&wx_, &wv_, &wa_, &wvGhost_})
     {
         f->resize(nW + nWI);
@@ -411,31 +468,26 @@ void Foam::slurry::particleModels::sph::search(const vec3* x)
     {
         const std::size_t k = nW + g;
         const std::size_t src = imageSource_[nFluidImages_ + g];
-        const int turn = imageTurn_[nFluidImages_ + g];
-        wx_[k] = sector_->origin() + sector_->turned(wx_[src] - sector_->origin(), turn);
-        wv_[k] = sector_->turned(wv_[src], turn);
-        wa_[k] = sector_->turned(wa_[src], turn);
         wMass_[k] = wMass_[src];
         wDist_[k] = wDist_[src];
         wWall_[k] = wWall_[src];
     }
 
-    const std::size_t nFA = nF + nFluidImages_;
-    allX_.resize(nFA + nW + nWI);
-    std::copy(x, x + nF, allX_.begin());
-    for (std::size_t g = 0; g < nFluidImages_; ++g)
-    {
-        allX_[nF + g] =
-            sector_->origin()
-          + sector_->turned(x[imageSource_[g]] - sector_->origin(), imageTurn_[g]);
-    }
-    std::copy(wx_.begin(), wx_.end(), allX_.begin() + nFA);
+    placeImages(x);
 
     if (sector_)
     {
+        // The images within 2h of the sector must lie in the domain (those
+        // of the skin beyond it are binned in the edge cells)
+        const std::size_t nFA = nF + nFluidImages_;
         for (std::size_t k = nF; k < allX_.size(); ++k)
         {
-            if ((k < nFA || k >= nFA + nW) && !context_.domain.contains(allX_[k]))
+            if
+            (
+                (k < nFA || k >= nFA + nW)
+             && !context_.domain.contains(allX_[k])
+             && sector_->distanceToSector(allX_[k]) < 2*h_
+            )
             {
                 FatalIOErrorInFunction(sphDict_)
                     << "The image across the seam of rotational periodicity"
@@ -448,8 +500,50 @@ void Foam::slurry::particleModels::sph::search(const vec3* x)
         }
     }
 
-    cells_->build(allX_.data(), allX_.size());
-    list_.build(*cells_, allX_.data(), allX_.size());
+    try
+    {
+        // (dummies need only their fluid neighbours: the wall pass)
+        list_->build(allX_.data(), allX_.size(), nF + nFluidImages_);
+    }
+    catch (const std::exception& err)
+    {
+        FatalIOErrorInFunction(sphDict_)
+            << "Neighbour search: " << err.what() << nl << exit(FatalIOError);
+    }
+    const std::int64_t* id = set_.id();
+    listIds_.assign(id, id + nF);
+    rebuild_ = false;
+}
+
+
+void Foam::slurry::particleModels::sph::search(const vec3* x)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t nF = set_.size();
+
+    // Kept if no particle was permuted (the solver's sorting) or wrapped
+    // into the sector, and none moved more than skin/2 since the build
+    const std::int64_t* id = set_.id();
+    bool build =
+        rebuild_
+     || listIds_.size() != nF
+     || !std::equal(id, id + nF, listIds_.begin());
+    if (!build)
+    {
+        placeImages(x);
+        build = list_->needsBuild(allX_.data(), allX_.size());
+    }
+    if (build)
+    {
+        buildList(x);
+    }
+
+    ++nSearches_;
+    searchSeconds_ +=
+        std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - t0
+        ).count();
 }
 
 
@@ -663,6 +757,10 @@ Foam::slurry::particleModels::sph::sph
     hydrostatic_(false),
     surface_(vec3::Zero()),
     nFluidImages_(0),
+    skinByH_(0),
+    rebuild_(true),
+    nSearches_(0),
+    searchSeconds_(0),
     initialised_(false),
     time_(0),
     nEvaluations_(0)
@@ -673,7 +771,7 @@ Foam::slurry::particleModels::sph::sph
 
     try
     {
-        cells_.reset(new cellLinkedList(context.domain, 2*h_));
+        list_.reset(new verletList(context.domain, 2*h_, skinByH_*h_));
     }
     catch (const std::exception& err)
     {
@@ -697,12 +795,28 @@ Foam::slurry::particleModels::sph::sph
 }
 
 
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::slurry::particleModels::sph::~sph()
+{
+    if (debug && list_)
+    {
+        Info<< "sph (" << set_.name().c_str() << "): " << nSearches_
+            << " neighbour searches, " << list_->nBuilds()
+            << " list builds (skin " << list_->skin()/h_ << " h), "
+            << searchSeconds_ << " s in the search, "
+            << list_->nPairs() << " pairs in the last list" << endl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::slurry::particleModels::sph::start()
 {
     const std::size_t n = set_.size();
     time_ = context_.runTime.value();
+    rebuild_ = true;
 
     if (!initialised_)
     {
@@ -866,7 +980,8 @@ void Foam::slurry::particleModels::sph::evolve
 
     // Kick (half step) and drift; predicted end-of-step velocity and
     // density for the force evaluation
-    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
+    bool wrapped = false;
+    #pragma omp parallel for reduction(||:wrapped) schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (fc)
@@ -884,10 +999,17 @@ void Foam::slurry::particleModels::sph::evolve
             {
                 v[i] = sector_->turned(v[i], k);
                 a[i] = sector_->turned(a[i], k);
+                wrapped = true;
             }
         }
         vEval_[i] = v[i] + half*a[i];
         rhoEval_[i] = rho[i] + half*drho[i];
+    }
+
+    if (wrapped)
+    {
+        // (the images of the particle change: not a displacement)
+        rebuild_ = true;
     }
 
     time_ = t + dt;
@@ -1001,6 +1123,7 @@ void Foam::slurry::particleModels::sph::restoreState
 {
     const auto it = s.find(set_.name() + ".sph.initialised");
     initialised_ = (it != s.end() && it->second > 0);
+    rebuild_ = true;
     layouts_.clear();
     forAll(walls_, w)
     {
@@ -1074,6 +1197,19 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << "    maxDensityVariation " << maxDensityVariation_ << nl
         << "    timeStep            cfl " << cfl_ << ", viscous "
         << viscousNumber_ << ", force " << forceNumber_ << nl
+        << "    neighbourSkin       " << list_->skin()/h_ << " h";
+    if (list_->skin() < skinByH_*h_)
+    {
+        os  << " (" << skinByH_ << " h read, reduced to fit two cut-offs"
+            << " in the periodic length)";
+    }
+    os  << ": Verlet list to 2h + skin = " << 2*h_ + list_->skin() << " m, "
+        << (
+               list_->skin() > 0
+             ? "built again when a particle moved skin/2"
+             : "built at every step"
+           )
+        << nl
         << "    rheology            ";
     rheology_->writeInfo(os);
     if (sector_)

@@ -78,6 +78,15 @@ Description
     with \f$ \mu_{max} \f$ the current largest apparent viscosity (times 3
     for monaghanCleary, whose compressive modes diffuse at 3 nu).
 
+    Neighbour search: a Verlet list (Verlet 1967) of the pairs closer than
+    2h + skin (skin = neighbourSkin h), kept while no fluid or dummy
+    particle has moved more than skin/2 since its build, and built again
+    after the solver sorted the particles, a wrap into the sector, and on
+    a restart; the sums skip the pairs now beyond 2h, and each particle's
+    neighbours are in ascending order, so results do not depend on when
+    the list was built (restarts stay bit-identical, any skin gives the
+    same bits).
+
     Failure detection: a particle beyond a wall, or a density outside
     \f$ \rho_0 (1 \pm \f$ maxDensityVariation\f$ ) \f$, stops the run (the
     solver then writes the last good state).
@@ -99,6 +108,7 @@ Usage
         densityDiffusion    0;              // optional delta (0.1 typical)
         maxDensityVariation 0.3;            // optional failure threshold
         timeStep            { cfl 0.25; viscous 0.125; force 0.25; }  // optional
+        neighbourSkin       0.3;            // optional (4) [h]
         wallLayers          3;              // optional: depth of dummies in dx, default 2h
         wallLoads           { writeInterval 1; }   // optional [steps]
         wallRepulsion       { distance 0.25; strength 1; }  // optional (1)
@@ -129,6 +139,16 @@ Usage
         the axis times the number of sectors, the others cancel).  In 3D the domain
         is a box round the sector and the images (to 2h beyond the
         seams, plus the dummies' depth); not with a coupling yet.
+    (4) Skin of the Verlet neighbour list over h, default 0.3: the list
+        holds the pairs within (2 + neighbourSkin) h and is built again
+        once a particle (fluid or dummy) has moved neighbourSkin h/2; 0
+        builds it at every step.  Speed, not results, depends on it: a
+        larger skin means fewer builds but more pairs to test, and more
+        memory ((1 + s/2)^3 times the pairs in 3D).  Measured: 0.1-0.7
+        within 10 % of each other in a moving 3D box, 0.3-0.7 within 3 %
+        in the 2D Couette viscometer (0.1: +15 %); 0 was 3 times slower
+        than 0.3 in 3D.  Cut to fit where a periodic length is shorter
+        than 2 (2h + skin) (writeInfo says so).
 
 SourceFiles
     sph.C
@@ -140,7 +160,7 @@ SourceFiles
 #define slurry_particleModels_sph_H
 
 #include "particleModel.H"
-#include "neighbourList.H"
+#include "verletList.H"
 #include "sphKernels.H"
 #include "taitEquation.H"
 #include "rheologyModel.H"
@@ -275,11 +295,30 @@ private:
         std::size_t nFluidImages_;
 
 
-    // Neighbour search over fluid and dummies
+    // Neighbour search over fluid and dummies: a Verlet list with a skin,
+    // built on allX_ and kept while it holds (see search())
 
-        std::unique_ptr<cellLinkedList> cells_;
-        neighbourList list_;
+        //- Skin over h, as read
+        scalar skinByH_;
+        std::unique_ptr<verletList> list_;
+
+        //- Positions of [fluid | fluid images | dummies | dummy images]
         std::vector<vec3> allX_;
+
+        //- Particle ids at the build (a permutation forces a build)
+        std::vector<std::int64_t> listIds_;
+
+        //- Turn of each dummy of a moving wall into the sector
+        std::vector<int> wTurn_;
+
+        //- Build at the next search: a change the displacements do not
+        //  show (a particle or dummy wrapped into the sector, whose images
+        //  change; new dummies; a restart)
+        bool rebuild_;
+
+        //- Evaluations and time spent in the search (builds and checks)
+        label nSearches_;
+        double searchSeconds_;
 
 
     // Scratch
@@ -312,7 +351,17 @@ private:
         //- Dummy positions, velocities and accelerations at time t
         void placeWalls(const scalar t);
 
+        //- The neighbour list for the fluid positions x: kept if it holds,
+        //  built again (with the images) otherwise
         void search(const vec3* x);
+
+        //- Choose the images (to 2h + skin from the sector) and build the
+        //  list on their positions
+        void buildList(const vec3* x);
+
+        //- Positions and prescribed motion of the images from their
+        //  sources, and allX_, for the images of the last build
+        void placeImages(const vec3* x);
 
         //- Fluid particles and their images: the neighbour index below
         //  which a neighbour is fluid
@@ -401,6 +450,10 @@ public:
         );
 
 
+    //- Destructor: with 'DebugSwitches { sph 1; }' reports the searches
+    virtual ~sph();
+
+
     // Member functions
 
         //- Smoothing length [m]
@@ -410,6 +463,10 @@ public:
         const std::vector<wallLoad>& wallLoads() const { return loads_; }
 
         const PtrList<wall>& walls() const { return walls_; }
+
+        //- The neighbour list of the last evaluation (over fluid, fluid
+        //  images, dummies, dummy images)
+        const verletList& neighbours() const { return *list_; }
 
         bool loadOnWall
         (

@@ -7,6 +7,11 @@ Description
     rate, and the continuity/momentum sums.  Each sweep gathers into the
     particle it visits (full neighbour lists), so no atomics are needed.
 
+    The Verlet list holds the pairs to 2h + skin of its build, each row in
+    ascending order: the sweeps skip the pairs now beyond the support 2h
+    (their kernel terms are zero), so a sum visits the same pairs in the
+    same order whenever the list was built.
+
 \*---------------------------------------------------------------------------*/
 
 #include "sph.H"
@@ -16,6 +21,60 @@ Description
 #ifdef _OPENMP
     #include <omp.h>
 #endif
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Minimum-image separation a - b of the pair sweeps: domainBox::separation
+//  to the bit for every pair closer than about half a periodic length (all
+//  pairs within the support: the same image shift, then the same
+//  subtraction), cheaper on the pairs of the skin, which are only tested.
+//  The division by the length becomes a product and std::nearbyint (a
+//  library call without SSE4.1) the 2^52 + 2^51 rounding (round to nearest
+//  even, as nearbyint in the default mode, for |s| < 2^51); the components
+//  stay in registers (a vec3 written per axis and read whole stalls on
+//  store forwarding)
+class minimumImage
+{
+    double L_[3], invL_[3];
+    bool periodic_[3];
+
+    static double roundToNearest(const double s)
+    {
+        constexpr double shift = 6755399441055744.0;   // 2^52 + 2^51
+        return (s + shift) - shift;
+    }
+
+public:
+
+    explicit minimumImage(const Foam::slurry::domainBox& box)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            L_[k] = box.length()[k];
+            invL_[k] = 1/L_[k];
+            periodic_[k] = k < box.dimension() && box.periodic(k);
+        }
+    }
+
+    Foam::slurry::vec3 operator()
+    (
+        const Foam::slurry::vec3& a,
+        const Foam::slurry::vec3& b
+    ) const
+    {
+        double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+        if (periodic_[0]) d0 -= L_[0]*roundToNearest(d0*invL_[0]);
+        if (periodic_[1]) d1 -= L_[1]*roundToNearest(d1*invL_[1]);
+        if (periodic_[2]) d2 -= L_[2]*roundToNearest(d2*invL_[2]);
+        return Foam::slurry::vec3(d0, d1, d2);
+    }
+};
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -185,8 +244,10 @@ void Foam::slurry::particleModels::sph::wallPass
     const std::size_t nF = set_.size();
     const std::size_t nFA = nFluidAll();
     const std::size_t nW = wx0_.size();   // (the dummies; images after)
-    const domainBox& box = context_.domain;
+    const minimumImage separation(context_.domain);
     const vec3 g = context_.gravity + bodyForce_;   // (per unit mass)
+    const verletList& list = *list_;
+    const double rc2 = K.support()*K.support();
 
     // Fluid pressure from the densities being evaluated
     // (with a coupling the density is the superficial one, eps rho, and
@@ -210,15 +271,20 @@ void Foam::slurry::particleModels::sph::wallPass
         double sumW = 0, sumP = 0;
         vec3 sumV = vec3::Zero();
         vec3 sumRhoR = vec3::Zero();
-        for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
         {
-            const std::size_t b = list_[k];
+            const std::size_t b = list[k];
             if (b >= nFA)
             {
                 continue;
             }
-            const vec3 d = box.separation(allX_[i], allX_[b]);
-            const double W = K.W(d.norm());
+            const vec3 d = separation(allX_[i], allX_[b]);
+            const double r2 = d.squaredNorm();
+            if (r2 >= rc2)
+            {
+                continue;
+            }
+            const double W = K.W(std::sqrt(r2));
             sumW += W;
             sumP += PA[b]*W;
             sumV += v[b]*W;
@@ -253,23 +319,30 @@ void Foam::slurry::particleModels::sph::shearRatePass
 {
     const std::size_t nF = set_.size();
     const std::size_t nFA = nFluidAll();
-    const domainBox& box = context_.domain;
+    const minimumImage separation(context_.domain);
     const double* m = withImages(set_.get<double>("mass").begin(), massAll_);
     double* gammaDot = set_.get<double>("shearRate").begin();
     const bool correct = gradientCorrection_;
     const bool morrisWall = morrisWallVelocity_;
     const int dim = dim_;
+    const verletList& list = *list_;
+    const double rc2 = K.support()*K.support();
 
     #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
     for (std::size_t a = 0; a < nF; ++a)
     {
         Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
         Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-        for (std::size_t k = list_.begin(a); k < list_.end(a); ++k)
+        for (std::size_t k = list.begin(a); k < list.end(a); ++k)
         {
-            const std::size_t b = list_[k];
-            const vec3 d = box.separation(allX_[a], allX_[b]);
-            const double F = K.F(d.norm());
+            const std::size_t b = list[k];
+            const vec3 d = separation(allX_[a], allX_[b]);
+            const double r2 = d.squaredNorm();
+            if (r2 >= rc2)
+            {
+                continue;
+            }
+            const double F = K.F(std::sqrt(r2));
             const vec3 gradW = F*d;
             double Vb;
             vec3 vb;
@@ -337,7 +410,7 @@ void Foam::slurry::particleModels::sph::forcePass
 {
     const std::size_t nF = set_.size();
     const std::size_t nFA = nFluidAll();
-    const domainBox& box = context_.domain;
+    const minimumImage separation(context_.domain);
     const vec3 g = context_.gravity + bodyForce_;   // (per unit mass)
     const double* m = withImages(set_.get<double>("mass").begin(), massAll_);
     const double* P = withImages(set_.get<double>("pressure").begin(), pAll_);
@@ -351,6 +424,8 @@ void Foam::slurry::particleModels::sph::forcePass
     const bool morrisWall = morrisWallVelocity_;
     const double diffusion = 2*delta_*h_*eos_.c0;
     const label nWalls = walls_.size();
+    const verletList& list = *list_;
+    const double rc2 = K.support()*K.support();
 
     // With a coupling the density is the superficial one, eps rho, which
     // varies with the solids and not with the pressure: the pressure term
@@ -366,11 +441,25 @@ void Foam::slurry::particleModels::sph::forcePass
     {
         centres[w] = walls_[w].torqueCentre();
     }
-    std::vector<wallLoad> total(nWalls);
+    // Loads of each thread, summed in thread order after the sweep (a
+    // critical section would add them in arrival order: last bits varying
+    // from run to run)
+    int maxThreads = 1;
+    #ifdef _OPENMP
+    maxThreads = omp_get_max_threads();
+    #endif
+    std::vector<std::vector<wallLoad>> threadLoads
+    (
+        maxThreads, std::vector<wallLoad>(nWalls)
+    );
 
     #pragma omp parallel if(nF >= parallelThreshold)
     {
-        std::vector<wallLoad> local(nWalls);
+        int thread = 0;
+        #ifdef _OPENMP
+        thread = omp_get_thread_num();
+        #endif
+        std::vector<wallLoad>& local = threadLoads[thread];
 
         #pragma omp for schedule(static)
         for (std::size_t a = 0; a < nF; ++a)
@@ -382,11 +471,15 @@ void Foam::slurry::particleModels::sph::forcePass
             vec3 accA = g;
             double drhoA = 0;
 
-            for (std::size_t k = list_.begin(a); k < list_.end(a); ++k)
+            for (std::size_t k = list.begin(a); k < list.end(a); ++k)
             {
-                const std::size_t b = list_[k];
-                const vec3 d = box.separation(allX_[a], allX_[b]);
+                const std::size_t b = list[k];
+                const vec3 d = separation(allX_[a], allX_[b]);
                 const double r2 = d.squaredNorm();
+                if (r2 >= rc2)
+                {
+                    continue;
+                }
                 const double F = K.F(std::sqrt(r2));
                 const vec3 gradW = F*d;
 
@@ -464,7 +557,11 @@ void Foam::slurry::particleModels::sph::forcePass
             drho[a] = drhoA;
         }
 
-        #pragma omp critical
+    }
+
+    std::vector<wallLoad> total(nWalls);
+    for (const std::vector<wallLoad>& local : threadLoads)
+    {
         for (label w = 0; w < nWalls; ++w)
         {
             total[w] += local[w];

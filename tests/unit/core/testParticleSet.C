@@ -71,6 +71,87 @@ TEST(particleSet, permuteMovesEveryField)
 }
 
 
+TEST(particleSet, permutationMovesEveryRegisteredFieldWithItsId)
+{
+    // Fields of every kind and flag, as a DEM set carries them (scratch
+    // fields included: a reordering must not leave any behind)
+    const std::size_t n = 1000;
+    particleSet s("grains", n);
+    auto& R = s.add<double>("radius", outputAndRestart, 0.0);
+    auto& mat = s.add<std::int64_t>("material", outputAndRestart, -1);
+    auto& w = s.add<vec3>("angularVelocity", outputAndRestart, vec3::Zero());
+    auto& F = s.add<vec3>("force", restart, vec3::Zero());
+    auto& beta = s.add<double>("dragCoefficient", noFlags, 0.0);
+    auto& out = s.add<vec3>("fluidForce", output, vec3::Zero());
+
+    // Every value a function of the particle's id (ids 7, 10, 13, ...)
+    auto value = [](std::int64_t id, int field)
+    {
+        return 1000.0*field + 0.5*double(id);
+    };
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::int64_t id = 7 + 3*std::int64_t(i);
+        s.id()[i] = id;
+        s.position()[i] = vec3(value(id, 1), value(id, 2), value(id, 3));
+        s.velocity()[i] = vec3(value(id, 4), 0, 0);
+        R[i] = value(id, 5);
+        mat[i] = 2*id;
+        w[i] = vec3(0, value(id, 6), 0);
+        F[i] = vec3(0, 0, value(id, 7));
+        beta[i] = value(id, 8);
+        out[i] = vec3::Constant(value(id, 9));
+    }
+
+    // A pseudo-random bijection
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        order[i] = (i*389 + 17) % n;
+    }
+    const std::vector<std::int64_t> oldIds(s.id(), s.id() + n);
+    s.permute(order);
+
+    ASSERT_EQ(s.size(), n);
+    std::vector<bool> seen(n, false);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        // The particle now at i is the one that was at order[i] ...
+        const std::int64_t id = s.id()[i];
+        ASSERT_EQ(id, oldIds[order[i]]);
+        ASSERT_FALSE(seen[order[i]]) << "particle duplicated";
+        seen[order[i]] = true;
+
+        // ... and every field moved with it (the references stay valid)
+        EXPECT_EQ(s.position()[i], vec3(value(id, 1), value(id, 2), value(id, 3)));
+        EXPECT_EQ(s.velocity()[i][0], value(id, 4));
+        EXPECT_EQ(R[i], value(id, 5));
+        EXPECT_EQ(mat[i], 2*id);
+        EXPECT_EQ(w[i][1], value(id, 6));
+        EXPECT_EQ(F[i][2], value(id, 7));
+        EXPECT_EQ(beta[i], value(id, 8));
+        EXPECT_EQ(out[i], vec3::Constant(value(id, 9)));
+    }
+    for (const auto& f : s.fields())
+    {
+        EXPECT_EQ(f->size(), n) << f->name();
+    }
+
+    // The inverse permutation restores the original order exactly
+    std::vector<std::size_t> inverse(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        inverse[order[i]] = i;
+    }
+    s.permute(inverse);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        ASSERT_EQ(s.id()[i], oldIds[i]);
+        EXPECT_EQ(R[i], value(oldIds[i], 5));
+    }
+}
+
+
 TEST(particleSet, copyIsDeepAndAssignmentReusesStorage)
 {
     particleSet a("fluid", 3);

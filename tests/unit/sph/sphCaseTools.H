@@ -67,6 +67,7 @@ struct caseSetup
     std::string periodic = "x y";   // axes, as in sphDemProperties
     vec3 gravity = vec3::Zero();
     double mu = 1e-3;               // Newtonian viscosity [Pa s]
+    std::string rheologyProperties; // body, or empty: Newtonian mu
     std::string sphProperties;      // body of constant/sphProperties
 
     void write(const fileName& dir) const
@@ -98,8 +99,12 @@ struct caseSetup
         (
             dir/"constant"/"rheologyProperties",
             foamHeader("rheologyProperties")
-          + "rheologyModel Newtonian;\nNewtonianCoeffs { mu "
-          + muText.str() + "; }\n"
+          + (
+                rheologyProperties.empty()
+              ? "rheologyModel Newtonian;\nNewtonianCoeffs { mu "
+              + muText.str() + "; }\n"
+              : rheologyProperties
+            )
         );
         writeText
         (

@@ -240,6 +240,30 @@ TEST(sphBadInput, periodicBoxShorterThanTwoSupports)
 }
 
 
+TEST(sphBadInput, negativeNeighbourSkin)
+{
+    REQUIRE_SOLVER();
+    const runResult r = checkInput
+    (
+        "skin", goodProperties + "neighbourSkin -0.1;\n"
+    );
+    expectStop(r, {"'neighbourSkin'", "sphProperties", "-0.1"});
+}
+
+
+TEST(sphBadInput, neighbourSkinCutOnAShortPeriodicBox)
+{
+    REQUIRE_SOLVER();
+    // 8 dx periodic, 2h = 2.6 dx: a skin of 2h would need 2 (5.2 dx)
+    const runResult r = checkInput
+    (
+        "skinCut", goodProperties + "neighbourSkin 2;\n"
+    );
+    EXPECT_EQ(r.status, 0) << r.log;
+    EXPECT_TRUE(has(r.log, "reduced to fit")) << r.log;
+}
+
+
 TEST(sphBadInput, misspeltEntryListsTheValidOnes)
 {
     REQUIRE_SOLVER();

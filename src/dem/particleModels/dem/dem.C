@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dem.H"
+#include "spatialOrder.H"
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
@@ -62,8 +63,8 @@ void Foam::slurry::particleModels::dem::readSettings()
     (
         const word w :
         {
-            "subSteps", "timeStep", "skin", "maxOverlap", "wallLoads",
-            "walls"
+            "subSteps", "timeStep", "skin", "reorderInterval", "reorderOrder",
+            "maxOverlap", "wallLoads", "walls"
         }
     )
     {
@@ -131,6 +132,22 @@ void Foam::slurry::particleModels::dem::readSettings()
     if (d.found("skin", keyType::LITERAL))
     {
         skinInput_ = input::readPositive(d, "skin", "neighbour-list skin [m]");
+    }
+    reorderInterval_ = 0;
+    if (d.found("reorderInterval", keyType::LITERAL))
+    {
+        reorderInterval_ = input::readLabelAtLeast
+        (
+            d, "reorderInterval", 0,
+            "number of DEM steps between reorderings of the particles"
+        );
+    }
+    reorderHilbert_ = false;
+    if (d.found("reorderOrder", keyType::LITERAL))
+    {
+        reorderHilbert_ =
+            input::readChoice(d, "reorderOrder", {"cell", "hilbert"})
+         == "hilbert";
     }
     maxOverlap_ = input::readInRangeOrDefault
     (
@@ -566,6 +583,36 @@ void Foam::slurry::particleModels::dem::buildWallCandidates()
 }
 
 
+void Foam::slurry::particleModels::dem::reorder()
+{
+    // The search cells in their row-major order (the solver's sorting), or
+    // along a Hilbert curve through them
+    const std::size_t n = set_.size();
+    std::vector<std::size_t> order;
+    if (reorderHilbert_)
+    {
+        order = spatialOrder(context_.domain, cellSize_).order
+        (
+            set_.position(), n
+        );
+    }
+    else
+    {
+        cells_->build(set_.position(), n);
+        order = cells_->order();
+    }
+    if (spatialOrder::isIdentity(order))
+    {
+        return;
+    }
+
+    // Every field of the set moves (ids included); the contact lists
+    // find their histories again by id
+    set_.permute(order);
+    rebuild(true);
+}
+
+
 void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
 {
     const std::size_t n = set_.size();
@@ -657,7 +704,6 @@ void Foam::slurry::particleModels::dem::resetForces()
     const std::size_t n = set_.size();
     const vec3 g = context_.gravity;
     const fluidLoad fl = fluidLoads();
-    const vec3* v = set_.velocity();
     sums_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -747,6 +793,14 @@ void Foam::slurry::particleModels::dem::computeForces
 
 void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
 {
+    // At fixed step indices (the state of a restart holds the count): the
+    // positions and forces are those of the last evaluation, the force
+    // sums of this step are not begun yet
+    if (reorderSelf_ && nDemSteps_ % std::uint64_t(reorderInterval_) == 0)
+    {
+        reorder();
+    }
+
     const std::size_t n = set_.size();
     vec3* x = set_.position();
     vec3* v = set_.velocity();
@@ -975,6 +1029,8 @@ Foam::slurry::particleModels::dem::dem
     image_(context.domain),
     subSteps_(0),
     skinInput_(-1),
+    reorderInterval_(0),
+    reorderHilbert_(false),
     maxOverlap_(0.1),
     rayleighFraction_(0.3),
     stepsPerContact_(20),
@@ -986,14 +1042,15 @@ Foam::slurry::particleModels::dem::dem
     Rmax_(0),
     skin_(0),
     cellSize_(0),
+    reorderSelf_(false),
     rayleighStep_(VGREAT),
     contactTime_(VGREAT),
     impactVelocity_(0),
     stepLimit_(VGREAT),
     stepLimitRestored_(false),
-    maxDisplacement_(0),
     pairs_(set.name() + ".demContacts"),
     wallContacts_(set.name() + ".demWallContacts"),
+    maxDisplacement_(0),
     nPairContacts_(0),
     maxPairOverlap_(0),
     maxWallOverlap_(0),
@@ -1046,6 +1103,13 @@ void Foam::slurry::particleModels::dem::start()
     initialiseParticles();
     estimateTimeStep();
     placeWalls(time_);
+
+    // A coupling's fields on the set: the coupling keeps particle indices
+    // over the DEM step, so only the solver sorts the set (between steps)
+    const bool coupled =
+        set_.found("fluidForce") || set_.found("dragCoefficient")
+     || set_.found("fluidVelocity") || set_.found("dragForce");
+    reorderSelf_ = (reorderInterval_ > 0 && !coupled);
 
     // Histories of the checkpoint (restart) or none (fresh start)
     rebuild(true);
@@ -1231,7 +1295,7 @@ std::string Foam::slurry::particleModels::dem::check() const
 std::vector<Foam::slurry::particleSet*>
 Foam::slurry::particleModels::dem::stateSets()
 {
-    return {&pairs_.state(), &wallContacts_.state()};
+    return {&pairs_.checkpointState(), &wallContacts_.state()};
 }
 
 
@@ -1242,6 +1306,7 @@ void Foam::slurry::particleModels::dem::saveState
 {
     s[set_.name() + ".dem.initialised"] = initialised_ ? 1 : 0;
     s[set_.name() + ".dem.stepLimit"] = stepLimit_;
+    s[set_.name() + ".dem.steps"] = double(nDemSteps_);
 }
 
 
@@ -1257,6 +1322,11 @@ void Foam::slurry::particleModels::dem::restoreState
     {
         stepLimit_ = it->second;
         stepLimitRestored_ = true;
+    }
+    it = s.find(set_.name() + ".dem.steps");
+    if (it != s.end())
+    {
+        nDemSteps_ = std::uint64_t(it->second);
     }
 }
 
@@ -1298,7 +1368,26 @@ void Foam::slurry::particleModels::dem::writeInfo(Ostream& os) const
         << ", cells " << cellSize_ << " m; " << pairs_.size()
         << " pairs listed, " << pairs_.nCarried()
         << " contact histories carried at the start" << nl
-        << "    time step           Rayleigh " << rayleighStep_ << " s"
+        << "    memory order        ";
+    if (reorderSelf_)
+    {
+        const std::uint64_t k = std::uint64_t(reorderInterval_);
+        os  << (reorderHilbert_ ? "Hilbert" : "row-major")
+            << " order of the search cells every "
+            << reorderInterval_ << " DEM steps (next at step "
+            << std::to_string((nDemSteps_ + k - 1)/k*k).c_str()
+            << " of the run, now "
+            << std::to_string(nDemSteps_).c_str() << ")" << nl;
+    }
+    else if (reorderInterval_ > 0)
+    {
+        os  << "by the solver's sortInterval (the set is coupled)" << nl;
+    }
+    else
+    {
+        os  << "by the solver's sortInterval (reorderInterval 0)" << nl;
+    }
+    os  << "    time step           Rayleigh " << rayleighStep_ << " s"
         << " (material " << rayleighMaterial_ << ", R " << Rmin_ << " m)"
         << ", Hertz contact " << contactTime_ << " s at "
         << impactVelocity_ << " m/s"

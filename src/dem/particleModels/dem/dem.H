@@ -33,9 +33,40 @@ Description
     depends neither on the rebuild times nor on the thread count: runs are
     bit-identical for any number of threads, and restarts bit-identical.
     Contact histories are kept by particle id
-    (and by wall and feature), carried over rebuilds, the solver's
-    sorting and restarts, and saved in checkpoints as the state sets
-    <set>.demContacts and <set>.demWallContacts.
+    (and by wall and feature), carried over rebuilds, reorderings and
+    restarts, and saved in checkpoints as the state sets <set>.demContacts
+    (the pairs with a history) and <set>.demWallContacts.
+
+    Memory order: by default the solver sorts the set by cell every
+    sortInterval steps (cutoff()).  With reorderInterval N > 0 the model
+    orders it itself instead: every N DEM steps (counted from the run's
+    first step and kept in checkpoints), at the start of the step, it
+    permutes the set into the row-major order of the search cells
+    (reorderOrder cell) or along a Hilbert curve through them (hilbert,
+    spatialOrder.H), skipping a permutation that changes nothing (a bed
+    at rest), and rebuilds the lists.  The step indices are fixed and the
+    order depends only on the positions and the previous order, so runs
+    stay independent of the thread count and restarts bit-identical.  (A
+    fixed interval, not the displacement-triggered rebuilds: those depend
+    on when the lists were last built, which a restart changes, and a
+    settled bed has none.)  A reordering changes which partner is the
+    first of a pair and so the order of the force sums: a reordered run
+    equals one without reordering up to round-off
+    (tests/regression/demRestart).  A set coupled to a fluid
+    (sphDemCoupling's fields on it) is not reordered by the model, as the
+    coupling keeps particle indices from before the DEM step to after it.
+
+    Which order is fastest (tests/benchmarks/dem, 1 thread, settled bed):
+    not the most local one.  At 45 000 spheres the pair sweep ran about
+    4 % slower in Hilbert order than in row-major cell order, and about
+    10 % faster in the bed's initial order, sorted by height; at 200 000,
+    Hilbert was 25 % slower than row-major and sorting by height no
+    better.  Partners in row-major order lie in a few bands a cell row
+    and a cell plane ahead that advance with the particle, which the
+    hardware prefetchers can follow, while the Hilbert curve's jumps are
+    irregular (the likely reason: the virtual machine of the measurements
+    has no hardware counters to confirm it).  Hence the default: no
+    reordering by the model.
 
     Integration: velocity Verlet (kick-drift-kick) of translation and
     rotation with gravity (rigidBodies.H); the damping and history
@@ -114,6 +145,8 @@ Usage
             impactVelocity   1;     // [m/s]
         }
         skin            4e-5;       // [m], optional
+        reorderInterval 0;          // DEM steps, optional (0: never)
+        reorderOrder    cell;       // optional: cell | hilbert
         maxOverlap      0.1;        // optional
         wallLoads       { writeInterval 10; }   // optional [solver steps]
 
@@ -130,6 +163,8 @@ Usage
         timeStep.stepsPerContact  | fewest steps per Hertz contact | no   | 20
         timeStep.impactVelocity   | speed for the contact time [m/s] | no | see above
         skin            | Verlet-list skin [m]                 | no       | 0.1 d_max
+        reorderInterval | DEM steps between reorderings by the model (0: never, the solver's sortInterval sorts) | no | 0
+        reorderOrder    | cell (row-major cell order) or hilbert | no | cell
         maxOverlap      | overlap/radius that stops the run    | no       | 0.1
         wallLoads.writeInterval | solver steps between lines   | no       | 1
         walls           | dictionary of walls (demWall.H)      | no       | none
@@ -302,6 +337,13 @@ private:
         label subSteps_;
 
         scalar skinInput_;
+
+        //- DEM steps between reorderings (0: never)
+        label reorderInterval_;
+
+        //- Reorder along a Hilbert curve (else in row-major cell order)
+        bool reorderHilbert_;
+
         scalar maxOverlap_;
         scalar rayleighFraction_;
         scalar stepsPerContact_;
@@ -318,6 +360,10 @@ private:
         scalar Rmax_;
         scalar skin_;
         scalar cellSize_;
+
+        //- Whether the model reorders its set (reorderInterval_ > 0 and
+        //  no coupling on the set)
+        bool reorderSelf_;
 
         scalar rayleighStep_;
         word rayleighMaterial_;
@@ -398,7 +444,10 @@ private:
         //- Weight of one DEM step in the step's mean drag (1/substeps)
         double dragWeight_;
         label lastSubSteps_;
-        std::size_t nDemSteps_;
+
+        //- DEM steps since the run's first step (kept in checkpoints: the
+        //  reordering steps are counted from it)
+        std::uint64_t nDemSteps_;
         std::unique_ptr<OFstream> loadFile_;
         std::unique_ptr<OFstream> contactFile_;
 
@@ -435,6 +484,10 @@ private:
         void rebuild(const bool reindexed);
 
         void buildWallCandidates();
+
+        //- Permute the set into the order of the search cells and rebuild
+        //  (nothing if the order is unchanged)
+        void reorder();
 
         //- Threads of the sweeps: all, or one below parallelThreshold
         //  particles
@@ -495,7 +548,12 @@ public:
         //- The largest stable DEM step (estimate) [s]
         scalar stepLimit() const { return stepLimit_; }
 
-        scalar cutoff() const override { return cellSize_; }
+        //- Search cell size, or 0 (no sorting by the solver) when the
+        //  model orders its set itself
+        scalar cutoff() const override
+        {
+            return reorderSelf_ ? 0 : cellSize_;
+        }
         void start() override;
         scalar maxDeltaT() const override;
         void evolve(const scalar t, const scalar dt) override;

@@ -4,8 +4,9 @@
 Description
     The hot loops of the DEM model, plain loops over raw arrays with the
     inline contact kernels:
-      - the pair sweep: one evaluation per listed pair, two touching pairs
-        at a time (contactKernel2.H);
+      - the pair sweep: the pairs surely apart filtered out without a
+        branch, then one evaluation per pair that may touch, two touching
+        pairs at a time (contactKernel2.H);
       - the particle sweep: wall contacts (contactKernel.H) and the second
         half kick.
 
@@ -102,13 +103,22 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
         for (std::size_t c0 = lo; c0 < hi; c0 += chunk)
         {
             const std::size_t c1 = std::min(hi, c0 + chunk);
-            std::size_t nt2 = 0;
+            // The pairs that may touch, picked without a branch per pair:
+            // about half the listed pairs are surely apart, in an order no
+            // branch predictor learns (in the cell or Hilbert order of a
+            // bed a mispredicted skip cost about 10 % of the sweep)
+            std::size_t near[chunk];
+            std::size_t nNear = 0;
             for (std::size_t k = c0; k < c1; ++k)
             {
-                if (ps[k].gap > reach)
-                {
-                    continue;
-                }
+                near[nNear] = k;
+                nNear += !(ps[k].gap > reach);
+            }
+
+            std::size_t nt2 = 0;
+            for (std::size_t q = 0; q < nNear; ++q)
+            {
+                const std::size_t k = near[q];
                 const std::uint32_t i = I[k];
                 const std::uint32_t j = J[k];
                 vec3 d = x[i] - x[j];
