@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
+#include "randomPoints.H"
 #include "neighbourList.H"
 
 #include <algorithm>
@@ -15,26 +16,10 @@
 #endif
 
 using namespace Foam::slurry;
+using slurryTest::randomPoints;
 
 namespace
 {
-
-std::vector<vec3> randomPoints(const domainBox& box, std::size_t n, int seed)
-{
-    std::mt19937_64 gen(seed);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<vec3> x(n);
-    for (auto& p : x)
-    {
-        for (int a = 0; a < 3; ++a)
-        {
-            p[a] = a < box.dimension()
-                 ? box.min()[a] + u(gen)*box.length()[a]
-                 : 0.0;
-        }
-    }
-    return x;
-}
 
 
 //- Brute-force pairs within rc by minimum image

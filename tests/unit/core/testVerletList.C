@@ -8,6 +8,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
+#include "randomPoints.H"
 #include "verletList.H"
 
 #include <algorithm>
@@ -19,26 +20,10 @@
 #endif
 
 using namespace Foam::slurry;
+using slurryTest::randomPoints;
 
 namespace
 {
-
-std::vector<vec3> randomPoints(const domainBox& box, std::size_t n, int seed)
-{
-    std::mt19937_64 gen(seed);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<vec3> x(n);
-    for (auto& p : x)
-    {
-        for (int a = 0; a < 3; ++a)
-        {
-            p[a] = a < box.dimension()
-                 ? box.min()[a] + u(gen)*box.length()[a]
-                 : 0.0;
-        }
-    }
-    return x;
-}
 
 
 std::set<std::pair<std::size_t, std::size_t>> listPairs(const verletList& l)
