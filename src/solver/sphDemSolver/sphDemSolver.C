@@ -546,6 +546,7 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     domain_(readDomain(properties_)),
     context_{runTime_, domain_, vec3::Zero()},
     sortInterval_(50),
+    lastGoodInterval_(1),
     adjustTimeStep_
     (
         runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false)
@@ -562,7 +563,10 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     input::checkEntries
     (
         properties_,
-        {"dimension", "domain", "gravity", "sortInterval", "particleSets"}
+        {
+            "dimension", "domain", "gravity", "sortInterval",
+            "lastGoodInterval", "particleSets"
+        }
     );
     const vector g =
         input::readVector(properties_, "gravity", "gravity [m/s^2]");
@@ -578,6 +582,14 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         sortInterval_ = input::readLabelAtLeast
         (
             properties_, "sortInterval", 0, "sort interval [steps]"
+        );
+    }
+    if (properties_.found("lastGoodInterval"))
+    {
+        lastGoodInterval_ = input::readLabelAtLeast
+        (
+            properties_, "lastGoodInterval", 1,
+            "steps between copies of the last good state"
         );
     }
     if (adjustTimeStep_)
@@ -659,7 +671,9 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         << (domain_.periodic(0) ? "x " : "") << (domain_.periodic(1) ? "y " : "")
         << (domain_.periodic(2) ? "z" : "") << ")" << nl
         << "Gravity: " << g << nl
-        << "Sort interval: " << sortInterval_ << " steps" << nl;
+        << "Sort interval: " << sortInterval_ << " steps" << nl
+        << "Last good state kept every " << lastGoodInterval_ << " step(s)"
+        << nl;
     for (label s = 0; s < nSets(); ++s)
     {
         Info<< "Particle set " << sets_[s]->name().c_str() << ": "
@@ -694,11 +708,12 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
 void Foam::slurry::sphDemSolver::evolve()
 {
     clock::time_point t0 = clock::now();
-    for (label s = 0; s < nSets(); ++s)
+    if (stepsTaken_ % lastGoodInterval_ == 0)
     {
-        lastGood_[s] = *sets_[s];
-    }
-    {
+        for (label s = 0; s < nSets(); ++s)
+        {
+            lastGood_[s] = *sets_[s];
+        }
         std::size_t k = sets_.size();
         for (particleModel& m : models_)
         {
@@ -715,8 +730,8 @@ void Foam::slurry::sphDemSolver::evolve()
                 ++k;
             }
         }
+        lastGoodState_ = currentState();
     }
-    lastGoodState_ = currentState();
     backupSeconds_ += secondsSince(t0);
 
     if (adjustTimeStep_)

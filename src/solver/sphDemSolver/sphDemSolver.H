@@ -12,7 +12,8 @@ Description
     the model that moves each), loads the state of the start time from
     <startTime>/particles.h5 (written by fillParticles or by a previous
     run), and then, each step:
-      - keeps a copy of the state as the last good one,
+      - keeps a copy of the state as the last good one (every
+        lastGoodInterval steps),
       - sets the time step (fixed, or adjustable from the models' limits),
       - lets every model evolve its set,
       - checks every set for NaN and particles beyond the bounded faces of
@@ -37,6 +38,13 @@ Usage
         }
         gravity         (0 -9.81 0);    // [m/s^2]
         sortInterval    50;             // optional, default 50 (0: never)
+        lastGoodInterval 1;             // optional, default 1: the state
+                                        // kept for a failing step's
+                                        // report, every N steps (a
+                                        // failure then writes a state
+                                        // up to N - 1 steps older; the
+                                        // copy costs about half a DEM
+                                        // substep)
         particleSets
         {
             grains
@@ -91,6 +99,9 @@ class sphDemSolver
         solverContext context_;
 
         label sortInterval_;
+
+        //- Steps between copies of the last good state
+        label lastGoodInterval_;
 
         bool adjustTimeStep_;
         scalar maxDeltaT_;
