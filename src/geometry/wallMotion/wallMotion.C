@@ -142,6 +142,13 @@ void Foam::slurry::wallMotion::integrals
     vec3& shift
 ) const
 {
+    if (!drive_ && !omega_ && !velocity_)
+    {
+        // A fixed wall: nothing to integrate (and no cache to grow)
+        angle = 0;
+        shift = vec3::Zero();
+        return;
+    }
     const scalar tt = max(t, scalar(0));
     const std::size_t k = std::size_t(std::floor(tt/interval_));
     while (angleAt_.size() <= k)
