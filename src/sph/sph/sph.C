@@ -179,7 +179,40 @@ void Foam::slurry::particleModels::sph::readSettings()
         xi_ = 1/(viscous_ == viscousForm::morris ? r.second : r.first);
     }
 
-    gradientCorrection_ = d.getOrDefault<Switch>("shearRateCorrection", false);
+    shearRateForm_ = shearRateForm::none;
+    if (d.found("shearRateCorrection"))
+    {
+        // (the switch words of the former on/off entry are kept)
+        const word c = d.get<word>("shearRateCorrection", keyType::LITERAL);
+        if (c == "none" || c == "false" || c == "off" || c == "no")
+        {
+            shearRateForm_ = shearRateForm::none;
+        }
+        else if
+        (
+            c == "kernelGradient" || c == "true" || c == "on" || c == "yes"
+        )
+        {
+            shearRateForm_ = shearRateForm::kernelGradient;
+        }
+        else if (c == "quadraticFit")
+        {
+            shearRateForm_ = shearRateForm::quadraticFit;
+        }
+        else if (c == "cubicFit")
+        {
+            shearRateForm_ = shearRateForm::cubicFit;
+        }
+        else
+        {
+            FatalIOErrorInFunction(d)
+                << "Entry 'shearRateCorrection' in dictionary " << d.name()
+                << " is '" << c << "'" << nl
+                << "Valid choices are: (none kernelGradient quadraticFit cubicFit)"
+                << " (or false | true for none | kernelGradient)" << nl
+                << exit(FatalIOError);
+        }
+    }
     delta_ = input::readInRangeOrDefault
     (
         d, "densityDiffusion", 0, 1, 0, "density diffusion coefficient delta"
@@ -1192,7 +1225,17 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         os  << "none" << nl;
     }
     os
-        << "    shearRateCorrection " << Switch(gradientCorrection_) << nl
+        << "    shearRateCorrection "
+        << (
+               shearRateForm_ == shearRateForm::kernelGradient
+             ? "kernelGradient (Bonet & Lok)"
+             : shearRateForm_ == shearRateForm::quadraticFit
+             ? "quadraticFit (least squares, wall no-slip points)"
+             : shearRateForm_ == shearRateForm::cubicFit
+             ? "cubicFit (least squares, wall no-slip points)"
+             : "none"
+           )
+        << nl
         << "    densityDiffusion    " << delta_ << nl
         << "    maxDensityVariation " << maxDensityVariation_ << nl
         << "    timeStep            cfl " << cfl_ << ", viscous "

@@ -35,11 +35,38 @@ Description
             \frac{r_{ab}\cdot\nabla_a W_{ab}}{r_{ab}^2+\eta^2} v_{ab} \f$.
     \f$ \eta^2 = 0.01 h^2 \f$.  Tait equation of state (taitEquation.H).
 
-    Shear rate \f$ \dot\gamma = \sqrt{2 D:D} \f$ from the SPH velocity
-    gradient \f$ \nabla v_a = \sum_b V_b (v_b - v_a)\otimes\nabla_a W_{ab} \f$,
-    optionally corrected by the inverse of
-    \f$ \sum_b V_b (x_b - x_a)\otimes\nabla_a W_{ab} \f$ (Bonet & Lok 1999);
-    the viscosity of every particle then follows from the rheology model.
+    Shear rate \f$ \dot\gamma = \sqrt{2 D:D} \f$ from a velocity
+    gradient chosen by 'shearRateCorrection':
+      - none (default): the SPH gradient
+        \f$ \nabla v_a = \sum_b V_b (v_b - v_a)\otimes\nabla_a W_{ab} \f$,
+        the dummies carrying the no-slip velocity of 'wallVelocity';
+      - kernelGradient: the same, times the inverse of
+        \f$ \sum_b V_b (x_b - x_a)\otimes\nabla_a W_{ab} \f$ (Bonet &
+        Lok 1999): exact for linear fields;
+      - quadraticFit, cubicFit: a kernel-weighted least-squares fit of a
+        polynomial of degree 2 or 3 in r = x - x_a, through v_a, to the
+        fluid neighbours and, for each dummy neighbour b, to the wall
+        velocity at the point where the segment a-b crosses the wall (at
+        \f$ d_a/(d_a + d_w) \f$ of it, as Morris's extrapolation), weights
+        \f$ V_b W_{ab} \f$ (Taylor-series / moving-least-squares gradient):
+        the gradient is the fit's linear part, exact for fields of that
+        degree next to a wall too.  In the viscous term a dummy then
+        carries the viscosity of the fit's shear rate midway between a and
+        the wall (at half the weighted mean crossing point), instead of
+        a's.  Falls back to the SPH gradient (and a's viscosity) where the
+        fit is singular (fewer independent neighbours than the 5 / 9 (2D)
+        or 9 / 19 (3D) monomials).  Costs one NxN solve per particle.
+        Why: the dummies' extrapolated velocities are linear through the
+        wall, so next to a wall the SPH sums see a kinked profile (6 %
+        (n = 0.5) and 16 % (n = 0.3) too low a shear rate on the first row
+        in tests/regression/powerLawPoiseuille), and inside a steep
+        profile (gammaDot ~ |y|^(1/n)) the third derivative biases both
+        the SPH sum and the quadratic fit by a few per cent, amplified
+        (1-n)/n times in the velocity.  Measured there, L2 error of the
+        profile at 20 particles across, n = 0.5 / 0.3: none 0.9 / 3.7 %,
+        kernelGradient - / 3.3 %, quadraticFit - / 2.8 %,
+        cubicFit 0.16 / 0.36 %.
+    The viscosity of every particle then follows from the rheology model.
     Newtonian liquids skip this pass.
 
     Walls: dummy particles (Adami, Hu & Adams 2012) in wallLayers layers
@@ -104,7 +131,9 @@ Usage
         viscousTerm         monaghanCleary; // monaghanCleary | morris
         viscousCalibration  continuum;      // optional: continuum | squareLattice | none
         wallVelocity        morris;         // optional: morris | adami
-        shearRateCorrection false;          // optional kernel-gradient correction
+        shearRateCorrection none;           // optional: none | kernelGradient
+                                            // | quadraticFit | cubicFit
+                                            // (false | true: none | kernelGradient)
         densityDiffusion    0;              // optional delta (0.1 typical)
         maxDensityVariation 0.3;            // optional failure threshold
         timeStep            { cfl 0.25; viscous 0.125; force 0.25; }  // optional
@@ -192,6 +221,9 @@ public:
 
     enum class viscousForm { monaghanCleary, morris };
 
+    //- Velocity gradient of the shear rate (see 'shearRateCorrection')
+    enum class shearRateForm { none, kernelGradient, quadraticFit, cubicFit };
+
     //- Force and torque of the fluid on one wall
     struct wallLoad
     {
@@ -234,7 +266,7 @@ private:
         //  Adami's Shepard average
         bool morrisWallVelocity_;
         scalar betaMax_;
-        bool gradientCorrection_;
+        shearRateForm shearRateForm_;
         scalar delta_;
         scalar maxDensityVariation_;
         scalar cfl_;
@@ -268,6 +300,11 @@ private:
         std::vector<scalar> wP_;
         std::vector<scalar> wRho_;
         std::vector<scalar> wMass_;
+
+        //- p/rho^2 and m/rho of the fluid (with images) and the dummies,
+        //  per force evaluation (scratch of forcePass)
+        std::vector<double> pOverRho2_;
+        std::vector<double> mOverRho_;
         std::vector<int> wWall_;       //- index of the wall
         std::vector<wall::dummyLayout> layouts_;
         std::vector<scalar> wDist_;    //- distance behind the wall (> 0)
@@ -279,6 +316,13 @@ private:
         //- Distance of every fluid particle to every wall [w*nF + a] (for
         //  the Morris wall velocity and the wall repulsion)
         std::vector<scalar> fluidWallDist_;
+
+        //- quadraticFit, cubicFit: the fit's shear rate midway to each
+        //  wall and its viscosity, the dummies' in the viscous term
+        //  [w*nF + a]
+        //  (empty otherwise)
+        std::vector<scalar> wallShearRate_;
+        std::vector<scalar> wallViscosity_;
 
 
     // Rotational periodicity (optional): images of the fluid and dummy
