@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 #include "randomPoints.H"
-#include "neighbourList.H"
+#include "verletList.H"
 
 #include <algorithm>
 #include <random>
@@ -47,8 +47,9 @@ void checkAgainstBruteForce(const domainBox& box, double rc, int seed)
     cellLinkedList cells(box, rc);
     cells.build(x.data(), x.size());
 
-    neighbourList list;
-    list.build(cells, x.data(), x.size());
+    // (the Verlet list without a skin: the pairs within rc exactly)
+    verletList list(box, rc, 0);
+    list.build(x.data(), x.size());
 
     std::set<std::pair<std::size_t, std::size_t>> found;
     for (std::size_t i = 0; i < x.size(); ++i)
@@ -149,36 +150,5 @@ TEST(cellLinkedList, orderGroupsCells)
     }
 }
 
-
-TEST(neighbourList, independentOfThreadCount)
-{
-#ifdef _OPENMP
-    domainBox box(vec3(0, 0, 0), vec3(1, 1, 1), {true, false, true}, 3);
-    const auto x = randomPoints(box, 2000, 6);
-    cellLinkedList cells(box, 0.1);
-    cells.build(x.data(), x.size());
-
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(1);
-    neighbourList one;
-    one.build(cells, x.data(), x.size());
-    omp_set_num_threads(3);
-    neighbourList three;
-    three.build(cells, x.data(), x.size());
-    omp_set_num_threads(saved);
-
-    ASSERT_EQ(one.nPairs(), three.nPairs());
-    for (std::size_t i = 0; i < x.size(); ++i)
-    {
-        ASSERT_EQ(one.begin(i), three.begin(i));
-    }
-    for (std::size_t k = 0; k < one.nPairs(); ++k)
-    {
-        ASSERT_EQ(one[k], three[k]);
-    }
-#else
-    GTEST_SKIP() << "built without OpenMP";
-#endif
-}
 
 // ************************************************************************* //
