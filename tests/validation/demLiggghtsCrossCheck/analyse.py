@@ -38,6 +38,10 @@ from scipy.spatial import cKDTree
 
 import make_drum as drum
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "..", "regression", "demTools"))
+from demState import columns, read_set  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
@@ -55,20 +59,8 @@ def read_dump(path):
 
 
 def read_h5(path, name="grains"):
-    with h5py.File(path, "r") as f:
-        g = f[name]
-        order = np.argsort(g["id"][()])
-        return g["position"][()][order], g["radius"][()][order]
-
-
-def columns(path):
-    header = None
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# Time"):
-                header = line[1:].split()
-    data = np.loadtxt(path, ndmin=2)
-    return {h: data[:, i] for i, h in enumerate(header)}
+    s = read_set(path, name)
+    return s["position"], s["radius"]
 
 
 def time_name(case, t):
