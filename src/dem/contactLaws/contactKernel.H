@@ -71,6 +71,16 @@ inline double magnitudeFactor(const double vn2, const double p2)
 }
 
 
+//- a.b summed in the order x, y, z, whatever Eigen's build: Eigen sums
+//  (x + y) + z when vectorised and x + (y + z) when not, which would make
+//  the kernel's bits depend on the build (and differ from the SIMD kernel
+//  of contactKernelBatch.H, which sums in this order)
+inline double dot3(const vec3& a, const vec3& b)
+{
+    return (a[0]*b[0] + a[1]*b[1]) + a[2]*b[2];
+}
+
+
 //- Fold the coefficients of a pair
 inline pairConstants makePairConstants(const pairCoeffs& c)
 {
@@ -122,7 +132,7 @@ SLURRY_DEM_INLINE void contactKernel
 )
 {
     const vec3 vRel = (vI - leverI*wI.cross(n)) - (vJ + leverJ*wJ.cross(n));
-    const double vn = vRel.dot(n);
+    const double vn = dot3(vRel, n);
     const vec3 vt = vRel - vn*n;
 
     const double a = std::sqrt(Rstar*overlap);
@@ -147,11 +157,11 @@ SLURRY_DEM_INLINE void contactKernel
     if (law.tangential == tangentialModel::mindlin)
     {
         // Rotate into the current tangent plane, keeping the magnitude
-        const double sn = s.dot(n);
+        const double sn = dot3(s, n);
         if (sn != 0)
         {
             const vec3 p = s - sn*n;
-            const double p2 = p.squaredNorm();
+            const double p2 = dot3(p, p);
             s = p2 > 0 ? vec3(p*magnitudeFactor(sn*sn, p2)) : vec3(vec3::Zero());
         }
         s += vt*dt;
@@ -159,7 +169,7 @@ SLURRY_DEM_INLINE void contactKernel
         const double FtMax = c.friction*FnAbs;
         const double FtMax2 = FtMax*FtMax;
         const vec3 Fs = -kt*s;
-        const double Fs2 = Fs.squaredNorm();
+        const double Fs2 = dot3(Fs, Fs);
         if (Fs2 > FtMax2)
         {
             // Gross sliding: the stored overlap truncated to the limit
@@ -174,7 +184,7 @@ SLURRY_DEM_INLINE void contactKernel
             {
                 Ft -= gammaT*vt;
             }
-            const double Ft2 = Ft.squaredNorm();
+            const double Ft2 = dot3(Ft, Ft);
             if (Ft2 > FtMax2)
             {
                 Ft *= FtMax/std::sqrt(Ft2);
@@ -190,20 +200,20 @@ SLURRY_DEM_INLINE void contactKernel
     if (law.rolling != rollingModel::none)
     {
         const vec3 w = wI - wJ;
-        const vec3 wr = w - w.dot(n)*n;
+        const vec3 wr = w - dot3(w, n)*n;
         const double MrMax = c.rollingFriction*Rstar*FnAbs;
 
         if (law.rolling == rollingModel::epsd)
         {
-            const double Mn = M.dot(n);
+            const double Mn = dot3(M, n);
             if (Mn != 0)
             {
                 const vec3 p = M - Mn*n;
-                const double p2 = p.squaredNorm();
+                const double p2 = dot3(p, p);
                 M = p2 > 0 ? vec3(p*magnitudeFactor(Mn*Mn, p2)) : vec3(vec3::Zero());
             }
             M -= (kt*Rstar*Rstar*dt)*wr;
-            const double Mm2 = M.squaredNorm();
+            const double Mm2 = dot3(M, M);
             if (Mm2 > MrMax*MrMax)
             {
                 M *= MrMax/std::sqrt(Mm2);
@@ -212,7 +222,7 @@ SLURRY_DEM_INLINE void contactKernel
         }
         else
         {
-            const double wm2 = wr.squaredNorm();
+            const double wm2 = dot3(wr, wr);
             if (wm2 > 0)
             {
                 Mr = (-MrMax/std::sqrt(wm2))*wr;

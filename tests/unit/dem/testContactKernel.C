@@ -6,7 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demTestTools.H"
-#include "contactKernel2.H"
+#include "contactKernelBatch.H"
 
 #include <random>
 
@@ -117,11 +117,15 @@ TEST(demContactKernel, equalsPairForceForEveryCombinationOfParts)
 }
 
 
-TEST(demContactKernel, twoLaneKernelEqualsScalarKernelBitForBit)
+//- Sphere-sphere contacts through contactKernelBatch<D>, D::size at a
+//  time in order, in reverse order and each alone (the other lanes
+//  copies), compared bit for bit with contactKernel; returns the number of
+//  differing results and adds the contacts compared to n
+template<class D>
+std::size_t batchKernelDifferences(std::size_t& n)
 {
-    // Sphere-sphere contacts through contactKernel2 two at a time, alone
-    // (the second lane a copy) and in either lane must give the bits of
-    // contactKernel: the sweeps' results cannot depend on the batching
+    constexpr int N = 8;               // contacts per trial: whole batches
+    static_assert(N % D::size == 0, "a trial is whole batches");
     std::mt19937 gen(99);
     std::uniform_real_distribution<double> u(-1, 1);
     const pairCoeffs c = coeffs(1e7, 0.3, 1e7, 0.3, 0.3, 0.5, 0.1);
@@ -130,7 +134,7 @@ TEST(demContactKernel, twoLaneKernelEqualsScalarKernelBitForBit)
     const double mI = 6e-8, mJ = 2.5e-8;
     const double Rstar = (Ri*Rj)/(Ri + Rj), mstar = (mI*mJ)/(mI + mJ);
 
-    std::size_t differ = 0, n = 0;
+    std::size_t differ = 0;
     for (const tangentialModel t : {tangentialModel::none, tangentialModel::mindlin})
     for (const dampingModel d : {dampingModel::none, dampingModel::viscoelastic})
     for (const rollingModel r :
@@ -138,11 +142,11 @@ TEST(demContactKernel, twoLaneKernelEqualsScalarKernelBitForBit)
     for (const bool attraction : {false, true})
     {
         const contactLaw l = law(t, d, r, attraction);
-        for (int trial = 0; trial < 300; ++trial)
+        for (int trial = 0; trial < 75; ++trial)
         {
-            vec3 sep[2], v[4], w[4], s[2], M[2];
-            double r2[2];
-            for (int q = 0; q < 2; ++q)
+            vec3 sep[N], v[2*N], w[2*N], s[N], M[N];
+            double r2[N];
+            for (int q = 0; q < N; ++q)
             {
                 const double dist = (Ri + Rj)*(1 - 0.01*(1.05 + u(gen)));
                 sep[q] = dist*vec3(u(gen), u(gen), u(gen)).normalized();
@@ -150,25 +154,27 @@ TEST(demContactKernel, twoLaneKernelEqualsScalarKernelBitForBit)
                 const vec3 nq = sep[q]/std::sqrt(r2[q]);
                 s[q] = 1e-6*vec3(u(gen), u(gen), u(gen));
                 M[q] = 1e-9*vec3(u(gen), u(gen), u(gen));
-                if (trial % 3 == 0)
+                if ((trial + q) % 3 == 0)
                 {
                     s[q] -= 0.999*s[q].dot(nq)*nq;   // nearly in the plane
                 }
-                if (trial % 5 == 0)
+                if ((trial + q) % 5 == 0)
                 {
                     s[q].setZero();
                 }
             }
-            for (int q = 0; q < 4; ++q)
+            for (int q = 0; q < 2*N; ++q)
             {
                 v[q] = 0.3*vec3(u(gen), u(gen), u(gen));
                 w[q] = 500.0*vec3(u(gen), u(gen), u(gen));
             }
 
             // The scalar kernel, contact by contact
-            vec3 fs[2], tIs[2], tJs[2], ss[2] = {s[0], s[1]}, Ms[2] = {M[0], M[1]};
-            for (int q = 0; q < 2; ++q)
+            vec3 fs[N], tIs[N], tJs[N], ss[N], Ms[N];
+            for (int q = 0; q < N; ++q)
             {
+                ss[q] = s[q];
+                Ms[q] = M[q];
                 const double dist = std::sqrt(r2[q]);
                 const vec3 nq = sep[q]*(1/dist);
                 const double ov = (Ri + Rj) - dist;
@@ -180,13 +186,15 @@ TEST(demContactKernel, twoLaneKernelEqualsScalarKernelBitForBit)
                 );
             }
 
-            // Two lanes, swapped lanes, and alone
+            // In order, reversed, and alone
             for (int variant = 0; variant < 3; ++variant)
             {
-                vec3 sl[2] = {s[0], s[1]}, Ml[2] = {M[0], M[1]};
-                kernelLane lane[2];
-                for (int q = 0; q < 2; ++q)
+                vec3 sl[N], Ml[N];
+                kernelLane lane[N];
+                for (int q = 0; q < N; ++q)
                 {
+                    sl[q] = s[q];
+                    Ml[q] = M[q];
                     lane[q] = kernelLane
                     {
                         &sep[q], r2[q], Ri, Rj, mI, mJ,
@@ -194,31 +202,36 @@ TEST(demContactKernel, twoLaneKernelEqualsScalarKernelBitForBit)
                         &k, &sl[q], &Ml[q]
                     };
                 }
-                vec3 f[2], tI[2], tJ[2];
-                double ov[2];
-                if (variant == 0)
+                // order[p]: the contact in position p
+                int order[N];
+                for (int p = 0; p < N; ++p)
                 {
-                    contactKernel2(l, lane[0], lane[1], dt, f, tI, tJ, ov);
+                    order[p] = (variant == 1) ? N - 1 - p : p;
                 }
-                else if (variant == 1)
+                vec3 f[N], tI[N], tJ[N];
+                const int nBatches = (variant == 2) ? N : N/D::size;
+                for (int b = 0; b < nBatches; ++b)
                 {
-                    contactKernel2(l, lane[1], lane[0], dt, f, tI, tJ, ov);
-                    std::swap(f[0], f[1]);
-                    std::swap(tI[0], tI[1]);
-                    std::swap(tJ[0], tJ[1]);
-                }
-                else
-                {
-                    for (int q = 0; q < 2; ++q)
+                    const kernelLane* batch[D::size];
+                    for (int p = 0; p < D::size; ++p)
                     {
-                        vec3 f1[2], tI1[2], tJ1[2];
-                        contactKernel2(l, lane[q], lane[q], dt, f1, tI1, tJ1, ov);
-                        f[q] = f1[0];
-                        tI[q] = tI1[0];
-                        tJ[q] = tJ1[0];
+                        batch[p] =
+                            (variant == 2)
+                          ? &lane[b] : &lane[order[b*D::size + p]];
+                    }
+                    vec3 fb[D::size], tIb[D::size], tJb[D::size];
+                    double ov[D::size];
+                    contactKernelBatch<D>(l, batch, dt, fb, tIb, tJb, ov);
+                    const int nOut = (variant == 2) ? 1 : D::size;
+                    for (int p = 0; p < nOut; ++p)
+                    {
+                        const int q = (variant == 2) ? b : order[b*D::size + p];
+                        f[q] = fb[p];
+                        tI[q] = tIb[p];
+                        tJ[q] = tJb[p];
                     }
                 }
-                for (int q = 0; q < 2; ++q)
+                for (int q = 0; q < N; ++q)
                 {
                     differ +=
                         (f[q] != fs[q]) + (tI[q] != tIs[q]) + (tJ[q] != tJs[q])
@@ -229,8 +242,21 @@ TEST(demContactKernel, twoLaneKernelEqualsScalarKernelBitForBit)
             }
         }
     }
-    report("twoLaneKernel_contactsCompared", double(n));
-    EXPECT_EQ(differ, 0u);
+    return differ;
+}
+
+
+TEST(demContactKernel, batchKernelEqualsScalarKernelBitForBit)
+{
+    // The sweeps' results cannot depend on the batching or on the build's
+    // pack width: every pack the build has gives contactKernel's bits
+    std::size_t n = 0;
+    EXPECT_EQ(batchKernelDifferences<lanes::d2>(n), 0u);
+    #ifdef __AVX__
+    EXPECT_EQ(batchKernelDifferences<lanes::d4>(n), 0u);
+    #endif
+    report("batchKernel_packWidth", double(lanes::widest::size));
+    report("batchKernel_contactsCompared", double(n));
 }
 
 

@@ -25,8 +25,8 @@ Description
     with a list of candidate walls and triangles per particle built at the
     same time.  Each step every listed pair that may touch (its gap at the
     build exceeds twice the largest displacement since: surely apart, and
-    skipped) is evaluated once, two touching pairs at a time
-    (contactKernel2.H); on one thread the force is added to both partners
+    skipped) is evaluated once, a SIMD pack of touching pairs at a time
+    (contactKernelBatch.H: two with SSE2, four with AVX); on one thread the force is added to both partners
     at once, on several it is stored per pair and every particle gathers
     its own sum (no scattered writes, no atomics).  Either way a particle
     adds the same numbers in the same order (ascending partner), which

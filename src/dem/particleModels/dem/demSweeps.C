@@ -5,8 +5,8 @@ Description
     The hot loops of the DEM model, plain loops over raw arrays with the
     inline contact kernels:
       - the pair sweep: the pairs surely apart filtered out without a
-        branch, then one evaluation per pair that may touch, two touching
-        pairs at a time (contactKernel2.H);
+        branch, then one evaluation per pair that may touch, a SIMD pack's
+        width of touching pairs at a time (contactKernelBatch.H);
       - the particle sweep: wall contacts (contactKernel.H) and the second
         half kick.
 
@@ -22,7 +22,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "dem.H"
-#include "contactKernel2.H"
+#include "contactKernelBatch.H"
 
 #ifdef _OPENMP
     #include <omp.h>
@@ -63,6 +63,8 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
     const bool periodic = periodic_;
     const int nt = nThreads();
     const bool scatter = (nt == 1);
+    typedef demLib::lanes::widest pack;
+    constexpr int width = pack::size;
 
     if (!scatter)
     {
@@ -92,9 +94,9 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
         const std::size_t hi = np*(t + 1)/nt;
 
         // In chunks: first the pairs that touch (the others forgotten),
-        // then those through the kernel two at a time (the second lane a
-        // copy of the first for an odd one out), their results added or
-        // stored in pair order
+        // then those through the kernel a pack's width at a time (the
+        // spare lanes of the last batch copies of its last contact), their
+        // results added or stored in pair order
         constexpr std::size_t chunk = 128;
         std::size_t touching[chunk];
         vec3 sep[chunk];
@@ -154,10 +156,11 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
             }
             nTouch += nt2;
 
-            for (std::size_t q = 0; q < nt2; q += 2)
+            for (std::size_t q = 0; q < nt2; q += width)
             {
-                const int count = (q + 1 < nt2) ? 2 : 1;
-                demLib::kernelLane lane[2];
+                const int count = int(std::min<std::size_t>(width, nt2 - q));
+                demLib::kernelLane lane[width];
+                const demLib::kernelLane* batch[width];
                 for (int l = 0; l < count; ++l)
                 {
                     const std::size_t k = touching[q + l];
@@ -178,13 +181,14 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
                     L.s = &S[k];
                     L.M = &M[k];
                 }
+                for (int l = 0; l < width; ++l)
+                {
+                    batch[l] = &lane[std::min(l, count - 1)];
+                }
 
-                vec3 f[2], tI[2], tJ[2];
-                double ov[2];
-                demLib::contactKernel2
-                (
-                    law, lane[0], lane[count - 1], dt, f, tI, tJ, ov
-                );
+                vec3 f[width], tI[width], tJ[width];
+                double ov[width];
+                demLib::contactKernelBatch<pack>(law, batch, dt, f, tI, tJ, ov);
 
                 for (int l = 0; l < count; ++l)
                 {
