@@ -87,7 +87,7 @@ Foam::scalar Foam::slurry::viscometerControl::relaxationTime
     {
         return 0;
     }
-    return rho*sqr(outerRadius_ - innerRadius_)/(sqr(pi)*n*mu);
+    return rho*sqr(relaxationLength_)/(sqr(pi)*n*mu);
 }
 
 
@@ -114,6 +114,7 @@ Foam::slurry::viscometerControl::viscometerControl
     innerRadius_(0),
     outerRadius_(0),
     length_(0),
+    relaxationLength_(0),
     rampTime_
     (
         input::readNonNegative(dict_, "rampTime", "ramp time [s]")
@@ -149,6 +150,7 @@ Foam::slurry::viscometerControl::viscometerControl
     innerRadius_ = spec.innerRadius;
     outerRadius_ = spec.outerRadius;
     length_ = spec.length;
+    relaxationLength_ = outerRadius_ - innerRadius_;
     rpm_ = spec.speeds;
 
     input::checkEntries
@@ -214,11 +216,18 @@ Foam::slurry::viscometerControl::viscometerControl
     }
     else
     {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'scene " << scene_ << "' in dictionary " << dict_.name()
-            << ": the cup-and-bob scene needs a free surface and the bob's"
-            << " end, which the solver does not have yet; use annulus2D,"
-            << " slab3D or sector3D" << nl << exit(FatalIOError);
+        // cupAndBob3D: the whole bob, its end included; the liquid under
+        // the bob end relaxes over the bottom gap
+        if (domain.dimension() != 3 || domain.periodic(2))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'scene cupAndBob3D' in dictionary " << dict_.name()
+                << " needs a 3D case not periodic along z" << nl
+                << exit(FatalIOError);
+        }
+        torqueScale_ = 1;
+        relaxationLength_ =
+            max(outerRadius_ - innerRadius_, spec.bottomGap);
     }
 }
 

@@ -14,7 +14,8 @@ Description
     steady value is recorded, and the next speed begins.  The window is
     'windowFactor' times the gap's viscous relaxation time,
     tau = rho (Ro - Ri)^2/(pi^2 n mu_app) (the slowest mode of the gap,
-    diffusing with the tangent viscosity n mu_app), at least 'window':
+    diffusing with the tangent viscosity n mu_app; in cupAndBob3D over the
+    larger of the gap and the bottom gap), at least 'window':
     mu_app is the apparent viscosity of the first window's torque (power-law
     bob shear rate), n the slope d ln M/d ln Omega of the last two
     recorded speeds (0.3 before: a longer wait, never a short one), rho
@@ -29,7 +30,9 @@ Description
       - annulus2D: the 2D torque per metre of depth times length,
       - slab3D: times length over the periodic depth of the domain,
       - sector3D: as slab3D, the models giving the torque of the whole
-        ring of sectors (rotational periodicity).
+        ring of sectors (rotational periodicity);
+      - cupAndBob3D: as it is, the whole bob with its end face (end
+        effects included; flowCurve's endCorrection takes them out).
 
     Writes
       - postProcessing/viscometer/<startTime>/torque.dat: every step,
@@ -45,7 +48,7 @@ Usage
     constant/viscometerProperties (entries read here; viscometerSetup and
     flowCurve read the geometry entries too):
     \verbatim
-        scene        annulus2D;   // annulus2D slab3D sector3D
+        scene        annulus2D;   // annulus2D slab3D sector3D cupAndBob3D
         innerRadius  0.01333;     // bob [m]          (1)
         outerRadius  0.014459;    // cup [m]          (1)
         length       0.04;        // immersed bob length [m] (1)
@@ -118,6 +121,10 @@ private:
         scalar innerRadius_;
         scalar outerRadius_;
         scalar length_;
+
+        //- The length the slowest viscous mode diffuses over: the gap, or
+        //  the bottom gap under the bob (cupAndBob3D) when longer
+        scalar relaxationLength_;
         std::vector<scalar> rpm_;
         scalar rampTime_;
         word bobWall_;

@@ -27,6 +27,7 @@ Foam::slurry::viscometer::readFlowCurveSettings
     g.outerRadius = spec.outerRadius;
     g.length = spec.length;
 
+    s.endCorrection = 1;
     s.shearRate = shearRateMethod::krieger;
     s.shearRateDefaulted = true;
     s.hasReference = false;
@@ -46,7 +47,15 @@ Foam::slurry::viscometer::readFlowCurveSettings
             << " { K ...; n ...; } }" << nl << exit(FatalIOError);
     }
     const dictionary& fc = fcEntry->dict();
-    input::checkEntries(fc, {"shearRate", "reference"});
+    input::checkEntries(fc, {"shearRate", "reference", "endCorrection"});
+
+    // End effects (cupAndBob3D): the bob acts as one of length c_L L
+    s.endCorrection = input::readInRangeOrDefault
+    (
+        fc, "endCorrection", 1, 2, 1,
+        "end correction c_L (torque over the end-free bob's) [-]"
+    );
+    g.length = s.endCorrection*spec.length;
 
     if (fc.found("shearRate", keyType::LITERAL))
     {
@@ -95,7 +104,12 @@ void Foam::slurry::viscometer::writeInfo
     os  << "    innerRadius  " << g.innerRadius << " m" << nl
         << "    outerRadius  " << g.outerRadius << " m"
         << " (delta = Ro/Ri = " << g.delta() << ")" << nl
-        << "    length       " << g.length << " m" << nl
+        << "    length       " << g.length/s.endCorrection << " m";
+    if (s.endCorrection != 1)
+    {
+        os  << " (end correction c_L " << s.endCorrection << ")";
+    }
+    os  << nl
         << "    shearRate    " << shearRateMethodName(s.shearRate).c_str()
         << (s.shearRateDefaulted ? " (default)" : "") << nl;
     if (s.hasReference)

@@ -30,6 +30,7 @@ Usage
         flowCurve                   // optional
         {
             shearRate   krieger;    // or newtonian
+            endCorrection 1.0;      // optional c_L: tau = M/(2 pi c_L L Ri^2)
             reference               // optional: the fluid's power law
             {
                 K       1.49;       // [Pa s^n]
@@ -45,6 +46,7 @@ Usage
         length      | immersed bob length [m], > 0      | no       | 3 Ri
         flowCurve   | sub-dictionary of the analysis    | no       |
         shearRate   | krieger or newtonian              | no       | krieger
+        endCorrection | end correction c_L, 1 to 2       | no       | 1
         reference   | power law to compare with: K, n   | no       | none
         K           | consistency index [Pa s^n], > 0   | (1)      |
         n           | flow behaviour index [-], > 0     | (1)      |
@@ -74,8 +76,12 @@ namespace viscometer
 //- The settings of the flow-curve analysis
 struct flowCurveSettings
 {
-    //- Bob, cup and bob length
+    //- Bob, cup and bob length (the immersed length times endCorrection)
     couetteGeometry geometry;
+
+    //- End correction c_L: the whole bob's torque (end face and the flow
+    //  round it included) over that of length L of an end-free bob
+    double endCorrection;
 
     //- Shear rate at the bob
     shearRateMethod shearRate;

@@ -98,9 +98,8 @@ TEST(wallDrive, omegaAndDriveTogetherAreAnError)
             "motion { origin (0 0 0); drive b; omega constant 1; }"
         )()
     );
-    FatalIOError.throwExceptions();
+    // (fatal errors throw in every test binary: slurryTestMain.H)
     EXPECT_THROW(wallMotion m(wallDict), Foam::error);
-    FatalIOError.dontThrowExceptions();
 }
 
 

@@ -21,6 +21,7 @@ Description
         solver's speed schedule sets (viscometerControl), the cup is
         fixed;
       - fill {gap}: the annulus of liquid for system/fillDict;
+      - gravity, immersedLength, bottomGap (cupAndBob3D);
       - with solids (solidsMassFraction > 0, annulus2D): demWalls {bob
         cup} (material wallMaterial), fillSolids {gap}: rings of spheres
         whose volume fraction gives the mass fraction with the liquid's
@@ -45,7 +46,15 @@ Description
     sectorAngle, rotationally periodic: sphOptions holds the
     rotationalPeriodicity entry for sphProperties, included there as
     '$:viscometer.sphOptions;'; by default the narrowest sector with
-    360/angle a divisor of 360 whose arc at the bob spans three gaps).
+    360/angle a divisor of 360 whose arc at the bob spans three gaps) and
+    cupAndBob3D (the whole cup: the liquid from the cup's bottom at z =
+    -bottomGap to a free surface at z = length, the bob closed at its end
+    z = 0 (a flat end), cup and bob open above; 'gravity' (0 0 -9.81) for
+    sphDemProperties, and the reference velocity at least sqrt(2 g H) so
+    that c0 holds the hydrostatic head to 0.5 %; both heights are rounded
+    to whole spacings, written as immersedLength and bottomGap; with
+    'sectorAngle' the cup is cut to that sector, rotationally periodic,
+    its bottom reaching the axis).
     The bob is centred on the origin, its axis z.
 
 Usage
@@ -53,13 +62,14 @@ Usage
 
     constant/viscometerProperties (entries used here):
     \verbatim
-        scene        annulus2D;     // annulus2D slab3D sector3D
+        scene        annulus2D;     // annulus2D slab3D sector3D cupAndBob3D
         innerRadius  0.01333;       // bob [m]                   (1)
         outerRadius  0.014459;      // cup [m]                   (1)
         length       0.04;          // immersed bob length [m]   (1)
+        bottomGap    0.01333;       // cupAndBob3D: bob end to cup bottom [m] (1)
         resolution   10;            // particles across the gap, default 10
         slabThickness 0.001;        // slab3D, sector3D [m], optional
-        sectorAngle  15;            // sector3D [deg], optional
+        sectorAngle  15;            // sector3D, cupAndBob3D [deg], optional
         speeds       (3.5 ... 350); // [rpm]: the fastest sets c0 (1)
         bobWall      bob;           // optional, default bob
         solidsMassFraction 0.3;     // optional, default 0 (pure liquid)
@@ -101,7 +111,9 @@ void writeCylinder
     const scalar radius,
     const word& fluidSide,
     const word& drive,
-    const word& material
+    const word& material,
+    const scalar a0 = 0,
+    const scalar a1 = 0
 )
 {
     os  << "        " << name << nl
@@ -111,6 +123,10 @@ void writeCylinder
         << "            axis        (0 0 1);" << nl
         << "            radius      " << radius << ";" << nl
         << "            fluidSide   " << fluidSide << ";" << nl;
+    if (a1 > a0)
+    {
+        os  << "            extent      (" << a0 << ' ' << a1 << ");" << nl;
+    }
     if (!material.empty())
     {
         os  << "            material    " << material << ";" << nl;
@@ -161,23 +177,20 @@ int main(int argc, char *argv[])
     namespace vm = slurry::viscometer;
     vm::viscometerSpec spec = vm::readViscometerSpec(dict, 0);
     const word scene = spec.scene;
-    if (scene == "cupAndBob3D")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'scene " << scene << "' in dictionary " << dict.name()
-            << ": viscometerSetup builds annulus2D, slab3D and sector3D"
-            << " scenes; the cup-and-bob scene needs a free surface and the"
-            << " bob's end, which the solver does not have yet"
-            << nl << exit(FatalIOError);
-    }
     const word bobWall = dict.getOrDefault<word>("bobWall", "bob");
-    const bool sector = (scene == "sector3D");
-    const bool slab = (scene == "slab3D") || sector;   // (periodic along z)
+    const bool cup = (scene == "cupAndBob3D");
+    const bool sector =
+        (scene == "sector3D") || (cup && dict.found("sectorAngle"));
+    const bool slab = (scene == "slab3D") || (scene == "sector3D");
+    const bool threeD = slab || cup;
 
     // The geometry of the description
     scalar Ri = 0, Ro = 0, dx = 0, margin = 0, half = 0, V = 0, maxRpm = 0;
     scalar depth = 0, angle = 360;
-    scalar xMin = 0, xMax = 0, yMin = 0, yMax = 0;
+    scalar xMin = 0, xMax = 0, yMin = 0, yMax = 0, zMin = 0, zMax = 0;
+    scalar fillLength = 0, fillBottom = 0;   // cupAndBob3D: liquid column
+    const scalar g = 9.81;
+    scalar vRim = 0;
     label resolution = 0;
     auto derive = [&]()
     {
@@ -194,7 +207,22 @@ int main(int argc, char *argv[])
         margin = 8*dx;
         half = Ro + margin;
         V = maxRpm*constant::mathematical::twoPi/60*Ri;
+        vRim = V;
 
+        if (cup)
+        {
+            // The liquid from the cup's bottom (z = -bottomGap) to the
+            // free surface (z = length), the bob's end at z = 0; both
+            // heights whole numbers of spacings; headroom above
+            fillLength = max(label(1), label(std::round(spec.length/dx)))*dx;
+            fillBottom =
+                max(label(1), label(std::round(spec.bottomGap/dx)))*dx;
+            zMin = -fillBottom - margin;
+            zMax = fillLength + margin + 0.1*fillLength;
+            // c0 = 10 V must also hold the hydrostatic head: density
+            // varies by g H/c0^2 < 0.5 %
+            V = max(V, std::sqrt(2*g*(fillLength + fillBottom)));
+        }
         if (slab)
         {
             depth = slurry::input::readPositiveOrDefault
@@ -235,7 +263,8 @@ int main(int argc, char *argv[])
         xMax = yMax = half;
         if (sector)
         {
-            const scalar rIn = max(Ri - margin, 0.0);
+            // (the cup's bottom reaches the axis)
+            const scalar rIn = cup ? 0.0 : max(Ri - margin, 0.0);
             const scalar spread = margin/max(rIn, margin);  // [rad] past a seam
             const scalar a0 = -spread, a1 = angle*pi/180 + spread;
             xMin = yMin = GREAT;
@@ -289,30 +318,56 @@ int main(int argc, char *argv[])
             << " object viscometerGeometry; }" << nl << nl
             << "viscometer" << nl << "{" << nl
             << "    scene           " << scene << ";" << nl
-            << "    dimension       " << (slab ? 3 : 2) << ";" << nl
+            << "    dimension       " << (threeD ? 3 : 2) << ";" << nl
             << "    domain" << nl << "    {" << nl
             << "        min         ";
-        writeVector(os, xMin, yMin, 0);
+        writeVector(os, xMin, yMin, cup ? zMin : 0);
         os  << ";" << nl << "        max         ";
-        writeVector(os, xMax, yMax, depth);
+        writeVector(os, xMax, yMax, cup ? zMax : depth);
         os  << ";" << nl
             << "        periodic    (" << (slab ? "z" : "") << ");" << nl
             << "    }" << nl
             << "    particleSpacing " << dx << ";    // gap / " << resolution
             << nl
-            << "    referenceVelocity " << V << ";   // bob rim speed at "
-            << maxRpm << " rpm" << nl
-            << "    solidsMassFraction " << c << ";" << nl
+            << "    referenceVelocity " << V << ";   // ";
+        if (V > vRim)
+        {
+            os  << "sqrt(2 g H), above the bob rim speed at " << maxRpm
+                << " rpm (" << vRim << ")" << nl;
+        }
+        else
+        {
+            os  << "bob rim speed at " << maxRpm << " rpm" << nl;
+        }
+        os  << "    solidsMassFraction " << c << ";" << nl
             << "    sphOptions" << nl << "    {" << nl;
         if (sector)
         {
             os  << "        rotationalPeriodicity { axis (0 0 1); angle "
                 << angle << "; }" << nl;
         }
-        os  << "    }" << nl
-            << "    sphWalls" << nl << "    {" << nl;
-        writeCylinder(os, bobWall, Ri, "outside", bobWall, word::null);
-        writeCylinder(os, "cup", Ro, "inside", word::null, word::null);
+        os  << "    }" << nl;
+        if (cup)
+        {
+            os  << "    gravity         (0 0 " << -g << ");" << nl
+                << "    immersedLength  " << fillLength << ";   // "
+                << label(std::round(fillLength/dx)) << " spacings" << nl
+                << "    bottomGap       " << fillBottom << ";" << nl;
+        }
+        os  << "    sphWalls" << nl << "    {" << nl;
+        // (cupAndBob3D: the bob closed at its end z = 0, the cup at its
+        // bottom; both open above the domain)
+        const scalar top = cup ? zMax + 1 : 0;
+        writeCylinder
+        (
+            os, bobWall, Ri, "outside", bobWall, word::null,
+            0.0, top
+        );
+        writeCylinder
+        (
+            os, "cup", Ro, "inside", word::null, word::null,
+            cup ? -fillBottom : 0.0, top
+        );
         os  << "    }" << nl
             << "    fill" << nl << "    {" << nl
             << "        gap" << nl << "        {" << nl
@@ -330,7 +385,35 @@ int main(int argc, char *argv[])
             os  << "            zMin        0;" << nl
                 << "            zMax        " << depth << ";" << nl;
         }
-        os  << "        }" << nl << "    }" << nl;
+        if (cup)
+        {
+            os  << "            zMin        0;" << nl
+                << "            zMax        " << fillLength << ";" << nl;
+        }
+        os  << "        }" << nl;
+        if (cup)
+        {
+            // Under the bob: the gap's rings continued towards the axis
+            const label nGap =
+                max(label(1), label(std::round((Ro - Ri)/(dx*std::sqrt(3.0)/2))));
+            const scalar dr = (Ro - Ri)/nGap;
+            const label nIn = label(std::floor(Ri/dr + 1e-9));
+            os  << "        bottom" << nl << "        {" << nl
+                << "            type        annulus;" << nl
+                << "            centre      (0 0 0);" << nl
+                << "            innerRadius " << Ri - nIn*dr << ";" << nl
+                << "            outerRadius " << Ro << ";" << nl
+                << "            rings       " << nIn + nGap << ";" << nl
+                << "            spacing     " << dx << ";" << nl;
+            if (sector)
+            {
+                os  << "            angle       " << angle << ";" << nl;
+            }
+            os  << "            zMin        " << -fillBottom << ";" << nl
+                << "            zMax        0;" << nl
+                << "        }" << nl;
+        }
+        os  << "    }" << nl;
         if (solids)
         {
             os  << "    solidsVolumeFraction " << solids->phi << ";   // "
@@ -359,7 +442,7 @@ int main(int argc, char *argv[])
     solidsFill solids;
     if (c > 0)
     {
-        if (slab)
+        if (threeD)
         {
             FatalIOErrorInFunction(dict)
                 << "Entry 'solidsMassFraction' in dictionary " << dict.name()
@@ -471,6 +554,11 @@ int main(int argc, char *argv[])
     if (slab)
     {
         Info<< ", slab " << depth << " m deep";
+    }
+    if (cup)
+    {
+        Info<< ", liquid from " << -fillBottom << " to " << fillLength
+            << " m (bob end at 0, free surface at " << fillLength << " m)";
     }
     if (sector)
     {

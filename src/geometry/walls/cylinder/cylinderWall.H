@@ -5,15 +5,25 @@ Class
     Foam::slurry::walls::cylinder
 
 Description
-    An infinite circular cylinder (a viscometer bob or cup, a pipe) of
-    'radius' about the line through 'centre' along 'axis'; 'fluidSide'
-    says whether the fluid is inside or outside it.
+    A circular cylinder (a viscometer bob or cup, a pipe) of 'radius' about
+    the line through 'centre' along 'axis'; 'fluidSide' says whether the
+    fluid is inside or outside it.  Infinite, or in 3D closed by flat ends
+    at the axial coordinates of 'extent' (a0 a1), measured along the axis
+    from 'centre': a bob of finite length with its end face (fluid
+    outside), a cup with its bottom (fluid inside; an end beyond the
+    domain leaves that side open, e.g. a free surface).  With an extent
+    the signed distance is the exact one of the closed cylinder (to the
+    side, the end faces or the rim edges).
 
-    Dummy particles (SPH) form rings of spacing dx behind the surface:
-    radius R - (k + 1/2) dx (fluid outside) or R + (k + 1/2) dx (fluid
-    inside), round(2 pi r/dx) particles per ring, one layer per dx along
-    the axis over the domain box in 3D.  The axis must be z in 2D and a
-    coordinate axis in 3D.
+    Dummy particles (SPH) form rings behind the surface, the layout's
+    spacing apart: radius R - (firstDepth + k spacing) (fluid outside) or
+    R + (firstDepth + k spacing) (fluid inside), round(2 pi r/dx) particles
+    per ring, one layer per dx along the axis over the domain box in 3D.
+    Closed ends continue the same rings towards the axis, in layers dx
+    apart along it starting dx/2 behind the end face; of that lattice the
+    points in the solid within 'depth' of the surface are kept (a rim
+    edge gets a rounded band, no point twice).  The axis must be z in 2D
+    and a coordinate axis in 3D.
 
 Usage
     \verbatim
@@ -24,6 +34,7 @@ Usage
             axis        (0 0 1);
             radius      0.01333;
             fluidSide   outside;        // inside | outside
+            extent      (0 1);          // optional (3D): closed from a0 to a1 [m]
             motion      { origin (0 0 0); axis (0 0 1); omega constant 10; }
         }
     \endverbatim
@@ -54,12 +65,30 @@ class cylinder
     scalar radius_;
     bool fluidInside_;
 
+    //- Closed by end faces at the axial coordinates a0_ < a1_
+    bool closed_;
+    scalar a0_, a1_;
+
     //- Distance from the axis
     scalar radial(const vec3& x) const
     {
         const vec3 d = x - centre_;
         return (d - d.dot(axis_)*axis_).norm();
     }
+
+    //- Signed distance to the closed cylinder, < 0 inside it
+    scalar closedDistance(const vec3& x) const;
+
+    //- The dummies of the closed cylinder: the ring lattice in the solid
+    //  within depth of the surface
+    void closedDummies
+    (
+        const scalar dx,
+        const scalar depth,
+        const dummyLayout& layout,
+        std::vector<vec3>& x0,
+        std::vector<scalar>& volume
+    ) const;
 
 public:
 
@@ -72,8 +101,8 @@ public:
 
     scalar signedDistance0(const vec3& x0) const override
     {
-        const scalar r = radial(x0);
-        return fluidInside_ ? radius_ - r : r - radius_;
+        const scalar d = closed_ ? closedDistance(x0) : radial(x0) - radius_;
+        return fluidInside_ ? -d : d;
     }
 
     void dummyParticles
