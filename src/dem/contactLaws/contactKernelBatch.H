@@ -89,6 +89,22 @@ inline D magnitudeFactor(const D vn2, const D p2)
     return select(flat, one, f);
 }
 
+
+//- A history vector turned into the tangent plane of n, its magnitude
+//  kept (as contactKernel: unchanged when already in the plane, zero when
+//  along n)
+template<class D>
+inline vec<D> intoTangentPlane(const vec<D>& v, const vec<D>& n)
+{
+    const D zero = D::all(0);
+    const vec<D> zero3{zero, zero, zero};
+    const D vn = dot(v, n);
+    const vec<D> p = v - vn*n;
+    const D p2 = norm2(p);
+    const vec<D> rotated = p*magnitudeFactor(vn*vn, p2);
+    return select(ne(vn, zero), select(gt(p2, zero), rotated, zero3), v);
+}
+
 } // End namespace lanes
 
 
@@ -180,13 +196,7 @@ SLURRY_DEM_INLINE void contactKernelBatch
     V Ft = zero3;
     if (law.tangential == tangentialModel::mindlin)
     {
-        V s = field3(&kernelLane::s);
-        const D sn = dot(s, n);
-        const V p = s - sn*n;
-        const D p2 = norm2(p);
-        const V rotated = p*lanes::magnitudeFactor(sn*sn, p2);
-        // sn = 0: s as it is; p2 = 0: s along n, nothing kept
-        s = select(ne(sn, zero), select(gt(p2, zero), rotated, zero3), s);
+        V s = lanes::intoTangentPlane(field3(&kernelLane::s), n);
         s = s + vt*dtD;
 
         const D FtMax = constant(&pairConstants::friction)*FnAbs;
@@ -236,12 +246,7 @@ SLURRY_DEM_INLINE void contactKernelBatch
 
         if (law.rolling == rollingModel::epsd)
         {
-            V M = field3(&kernelLane::M);
-            const D Mn = dot(M, n);
-            const V p = M - Mn*n;
-            const D p2 = norm2(p);
-            const V rotated = p*lanes::magnitudeFactor(Mn*Mn, p2);
-            M = select(ne(Mn, zero), select(gt(p2, zero), rotated, zero3), M);
+            V M = lanes::intoTangentPlane(field3(&kernelLane::M), n);
             M = M - (kt*Rstar*Rstar*dtD)*wr;
             const D Mm2 = norm2(M);
             const auto full = gt(Mm2, MrMax*MrMax);
