@@ -6,6 +6,7 @@
 #include "viscometerSpec.H"
 #include "inputChecks.H"
 #include "Time.H"
+#include "IOdictionary.H"
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
 
@@ -115,6 +116,7 @@ Foam::slurry::viscometerControl::viscometerControl
     outerRadius_(0),
     length_(0),
     relaxationLength_(0),
+    layerDepth_(1),
     rampTime_
     (
         input::readNonNegative(dict_, "rampTime", "ramp time [s]")
@@ -190,6 +192,30 @@ Foam::slurry::viscometerControl::viscometerControl
                 << nl << exit(FatalIOError);
         }
         torqueScale_ = length_;
+        // The solids (3D spheres) stand for a layer of the coupling's
+        // depth: their torque per metre is theirs over that depth
+        if (isFile(runTime.path()/runTime.constant()/"couplingProperties"))
+        {
+            const IOdictionary coupling
+            (
+                IOobject
+                (
+                    "couplingProperties",
+                    runTime.constant(),
+                    runTime,
+                    IOobject::MUST_READ,
+                    IOobject::NO_WRITE,
+                    false
+                )
+            );
+            if (coupling.found("depth"))
+            {
+                layerDepth_ = input::readPositive
+                (
+                    coupling, "depth", "thickness of the solids' layer [m]"
+                );
+            }
+        }
     }
     else if (scene_ == "slab3D")
     {
@@ -278,7 +304,11 @@ void Foam::slurry::viscometerControl::update
         vec3 F = vec3::Zero(), T = vec3::Zero();
         if (models[m].loadOnWall(bobWall_, F, T))
         {
-            parts[m] = -torqueScale_*T.dot(axis);
+            // (annulus2D: the solids, model 'dem', stand for a layer
+            // layerDepth_ thick)
+            const scalar scale =
+                torqueScale_/(models[m].type() == "dem" ? layerDepth_ : 1);
+            parts[m] = -scale*T.dot(axis);
             total += parts[m];
         }
     }
@@ -372,12 +402,19 @@ void Foam::slurry::viscometerControl::update
         }
         else
         {
-            WarningInFunction
-                << "viscometer: " << r.rpm << " rpm not steady after maxTime "
-                << maxTime_ << " s (remaining drift "
-                << 100*detector_.drift() << " %, tolerance "
-                << 100*detector_.tolerance() << " %): recorded with"
-                << " steady = 0" << endl;
+            OSstream& warn = WarningInFunction;
+            warn<< "viscometer: " << r.rpm << " rpm not steady after maxTime "
+                << maxTime_ << " s (";
+            if (detector_.drift() < 1)
+            {
+                warn<< "remaining drift " << 100*detector_.drift() << " %";
+            }
+            else
+            {
+                warn<< "the window means do not yet approach a level";
+            }
+            warn<< ", tolerance " << 100*detector_.tolerance()
+                << " %): recorded with steady = 0" << endl;
         }
         ++stage_;
         beginStage(t);

@@ -27,7 +27,9 @@ Description
     viscous loads, DEM contacts) of the torque about the bob axis (z
     through the origin), with the sign of the torque that turns the bob,
     scaled to the whole bob of immersed length 'length':
-      - annulus2D: the 2D torque per metre of depth times length,
+      - annulus2D: the 2D torque per metre of depth times length (the
+        solids' torque per metre: theirs over the coupling's 'depth', the
+        layer they stand for),
       - slab3D: times length over the periodic depth of the domain,
       - sector3D: as slab3D, the models giving the torque of the whole
         ring of sectors (rotational periodicity);
@@ -125,6 +127,10 @@ private:
         //- The length the slowest viscous mode diffuses over: the gap, or
         //  the bottom gap under the bob (cupAndBob3D) when longer
         scalar relaxationLength_;
+
+        //- annulus2D: the thickness of the layer the solids (3D spheres)
+        //  stand for, the 'depth' of couplingProperties (1 without)
+        scalar layerDepth_;
         std::vector<scalar> rpm_;
         scalar rampTime_;
         word bobWall_;
