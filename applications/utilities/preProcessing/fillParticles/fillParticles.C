@@ -18,11 +18,15 @@ Description
         rows about dx sqrt(3)/2 apart, alternate rows shifted by dx/2;
       - annulus: rings about the z axis between innerRadius and
         outerRadius (a whole number of rings about dx sqrt(3)/2 apart, or
-        'rings' of them evenly, each with round(2 pi r/dx) particles,
-        or over the sector 0 <= theta < 'angle' [deg] only,
-        alternate rings staggered: locally hexagonal), in 3D repeated
-        along z
-        between centre.z + zMin and centre.z + zMax.
+        'rings' of them evenly, each with round(2 pi r/dx) particles, or
+        'perRing' on every ring (the stagger then exact round the ring;
+        'spacing' is then not used round the ring), over the sector
+        0 <= theta < 'angle' [deg] only or the whole ring, alternate rings
+        staggered by half an angle step: locally hexagonal), in 3D
+        repeated along z between centre.z + zMin and centre.z + zMax, a
+        spacing apart or in 'layers' layers evenly, alternate layers then
+        staggered by half a step too (a start packing of solids, see
+        viscometer::gapPacking).
     Each particle gets its volume (field 'volume'), from which SPH sets
     its mass.
     Velocities are uniform, optionally with a uniform random perturbation
@@ -85,7 +89,7 @@ void fillAnnulus
     (
         region,
         {"type", "centre", "innerRadius", "outerRadius", "spacing",
-         "rings", "angle", "zMin", "zMax"}
+         "rings", "perRing", "angle", "zMin", "zMax", "layers"}
     );
     const vector c = slurry::input::readVector(region, "centre", "centre [m]");
     const scalar ri =
@@ -94,22 +98,48 @@ void fillAnnulus
         slurry::input::readPositive(region, "outerRadius", "outer radius [m]");
     const scalar dx =
         slurry::input::readPositive(region, "spacing", "spacing [m]");
-    if (!(ro > ri + dx))
+    const label perRing =
+        region.found("perRing")
+      ? slurry::input::readLabelAtLeast
+        (
+            region, "perRing", 1, "number of particles on every ring"
+        )
+      : 0;
+    if (!(ro > ri + (perRing ? 0 : dx)))
     {
         FatalIOErrorInFunction(region)
             << "Entries 'innerRadius' " << ri << " and 'outerRadius' " << ro
             << " in dictionary " << region.name()
-            << ": the gap must exceed one spacing (" << dx << ")" << nl
-            << exit(FatalIOError);
+            << ": the gap must exceed "
+            << (perRing ? word("zero") : "one spacing (" + name(dx) + ")")
+            << nl << exit(FatalIOError);
     }
 
     std::vector<scalar> zs{c.z()};
     scalar depth = 1;
+    bool stagger = false;     // alternate layers turned by half a step
     if (dimension == 3)
     {
+        depth = dx;
         const scalar z0 = c.z() + region.get<scalar>("zMin");
         const scalar z1 = c.z() + region.get<scalar>("zMax");
-        const label nz = label(std::floor((z1 - z0)/dx + 1e-9));
+        if (region.found("layers"))
+        {
+            stagger = true;
+            const label nz = slurry::input::readLabelAtLeast
+            (
+                region, "layers", 1, "number of layers along z"
+            );
+            if (!(z1 > z0))
+            {
+                FatalIOErrorInFunction(region)
+                    << "Entries 'zMin' and 'zMax' in dictionary "
+                    << region.name() << ": expected zMin < zMax" << nl
+                    << exit(FatalIOError);
+            }
+            depth = (z1 - z0)/nz;
+        }
+        const label nz = label(std::floor((z1 - z0)/depth + 1e-9));
         if (nz < 1)
         {
             FatalIOErrorInFunction(region)
@@ -119,9 +149,8 @@ void fillAnnulus
         zs.clear();
         for (label k = 0; k < nz; ++k)
         {
-            zs.push_back(z0 + (k + 0.5)*dx);
+            zs.push_back(z0 + (k + 0.5)*depth);
         }
-        depth = dx;
     }
 
     // Rings about dx sqrt(3)/2 apart (a whole number across the gap):
@@ -146,13 +175,15 @@ void fillAnnulus
     {
         const scalar r = ri + (k + 0.5)*dr;
         const label nTheta =
-            max(label(1), label(std::round(sector*r/dx)));
+            perRing ? perRing : max(label(1), label(std::round(sector*r/dx)));
         const scalar dTheta = sector/nTheta;
-        for (const scalar z : zs)
+        for (std::size_t l = 0; l < zs.size(); ++l)
         {
+            const scalar z = zs[l];
+            const label turn = (k + (stagger ? label(l) : 0)) % 2;
             for (label j = 0; j < nTheta; ++j)
             {
-                const scalar theta = (j + 0.5*(k % 2))*dTheta;
+                const scalar theta = (j + 0.5*turn)*dTheta;
                 points.push_back
                 (
                     slurry::vec3

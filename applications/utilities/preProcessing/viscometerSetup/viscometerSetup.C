@@ -22,14 +22,22 @@ Description
         fixed;
       - fill {gap}: the annulus of liquid for system/fillDict;
       - gravity, immersedLength, bottomGap (cupAndBob3D);
-      - with solids (solidsMassFraction > 0, annulus2D): demWalls {bob
-        cup} (material wallMaterial), fillSolids {gap}: rings of spheres
-        whose volume fraction gives the mass fraction with the liquid's
-        density (referenceDensity of sphProperties) and the solids'
-        (the density of the material of the solids set in demProperties),
-        couplingDepth (2 d/3: a sphere of the layer then counts for the
-        area of its disc, so the 2D fluid fraction is the discs' area
-        fraction) and solidsMassFraction (for rheologyProperties).
+      - with solids (solidsMassFraction > 0, annulus2D and slab3D):
+        demWalls {bob cup} (material wallMaterial), fillSolids {gap}:
+        rings (and in slab3D layers) of spheres whose volume fraction
+        gives the mass fraction with the liquid's density
+        (referenceDensity of sphProperties) and the solids' (the density
+        of the material of the solids set in demProperties), packed by
+        viscometer::gapPacking (equal counts per ring, alternate rings
+        and layers staggered, centres at least 1.02 d apart),
+        couplingOptions for couplingProperties, included there as
+        '$:viscometer.couplingOptions;' (annulus2D: depth 2 d/3, so that
+        a sphere of the layer counts for the area of its disc and the 2D
+        fluid fraction is the discs' area fraction; slab3D: empty) and
+        solidsMassFraction (for rheologyProperties).
+        The solids need DEM periodicity round the axis in sector3D, and
+        cupAndBob3D's sector, which DEM does not have: those scenes take
+        no solids.
     The case dictionaries use it as
     \verbatim
         #include "viscometerGeometry"         // in constant/
@@ -42,7 +50,9 @@ Description
     Scenes: annulus2D (a cross-section of infinite cylinders), slab3D
     (a slab of the annulus periodic along the axis, slabThickness deep,
     default 10 particle spacings: more than two SPH cut-offs for
-    h <= 2.5 dx) and sector3D (the slab cut to a sector 0 <= theta <
+    h <= 2.5 dx; with solids at least two coupling supports, 4 hByD d
+    with hByD of couplingProperties' fluidFraction, default 3, as the
+    coupling's search needs) and sector3D (the slab cut to a sector 0 <= theta <
     sectorAngle, rotationally periodic: sphOptions holds the
     rotationalPeriodicity entry for sphProperties, included there as
     '$:viscometer.sphOptions;'; by default the narrowest sector with
@@ -90,6 +100,7 @@ Usage
 #include "mathematicalConstants.H"
 #include "inputChecks.H"
 #include "viscometerSpec.H"
+#include "gapPacking.H"
 
 using namespace Foam;
 
@@ -189,6 +200,7 @@ int main(int argc, char *argv[])
     scalar depth = 0, angle = 360;
     scalar xMin = 0, xMax = 0, yMin = 0, yMax = 0, zMin = 0, zMax = 0;
     scalar fillLength = 0, fillBottom = 0;   // cupAndBob3D: liquid column
+    scalar minSlab = 0;     // slab3D with solids: two coupling supports
     const scalar g = 9.81;
     scalar vRim = 0;
     label resolution = 0;
@@ -227,10 +239,15 @@ int main(int argc, char *argv[])
         {
             depth = slurry::input::readPositiveOrDefault
             (
-                dict, "slabThickness", 10*dx, "slab thickness [m]"
+                dict, "slabThickness", max(10*dx, minSlab), "slab thickness [m]"
             );
-            // A whole number of layers
-            depth = max(label(1), label(std::round(depth/dx)))*dx;
+            // A whole number of layers (by default at least minSlab)
+            label nLayers = max(label(1), label(std::round(depth/dx)));
+            if (!dict.found("slabThickness") && nLayers*dx < minSlab)
+            {
+                nLayers = label(std::ceil(minSlab/dx - 1e-9));
+            }
+            depth = nLayers*dx;
         }
 
         // The sector: 360/angle a whole number; by default the narrowest
@@ -298,12 +315,12 @@ int main(int argc, char *argv[])
     const word wallMaterial =
         dict.getOrDefault<word>("wallMaterial", "steel");
 
-    // The solids' rings (annulus2D), filled in once the case dictionaries
-    // that include the geometry can be read
+    // The solids' rings (and layers), filled in once the case
+    // dictionaries that include the geometry can be read
     struct solidsFill
     {
-        scalar d = 0, phi = 0, depth = 0, ri = 0, ro = 0, spacing = 0;
-        label rings = 0, count = 0;
+        scalar d = 0;
+        vm::gapPacking packing;
     };
 
     auto write = [&](const solidsFill* solids)
@@ -414,12 +431,23 @@ int main(int argc, char *argv[])
                 << "        }" << nl;
         }
         os  << "    }" << nl;
+        // (couplingProperties includes it: present also before the solids
+        // are known)
+        os  << "    couplingOptions" << nl << "    {" << nl;
+        if (solids && !threeD)
+        {
+            os  << "        depth       " << 2*solids->d/3
+                << ";   // 2 d/3: eps is the discs' area fraction" << nl;
+        }
+        os  << "    }" << nl;
         if (solids)
         {
-            os  << "    solidsVolumeFraction " << solids->phi << ";   // "
-                << solids->count << " spheres of " << solids->d << " m" << nl
-                << "    couplingDepth   " << solids->depth << ";   // 2 d/3"
-                << nl
+            const vm::gapPacking& p = solids->packing;
+            const scalar dr = p.rings > 1 ? p.ringSpacing() : p.lastRing - Ri;
+            os  << "    solidsVolumeFraction " << p.volumeFraction << ";   // "
+                << p.count() << " spheres of " << solids->d << " m, "
+                << p.rings << " rings x " << p.perRing << " x " << p.layers
+                << " layers" << nl
                 << "    demWalls" << nl << "    {" << nl;
             writeCylinder(os, bobWall, Ri, "outside", bobWall, wallMaterial);
             writeCylinder(os, "cup", Ro, "inside", word::null, wallMaterial);
@@ -428,11 +456,18 @@ int main(int argc, char *argv[])
                 << "        gap" << nl << "        {" << nl
                 << "            type        annulus;" << nl
                 << "            centre      (0 0 0);" << nl
-                << "            innerRadius " << solids->ri << ";" << nl
-                << "            outerRadius " << solids->ro << ";" << nl
-                << "            spacing     " << solids->spacing << ";" << nl
-                << "            rings       " << solids->rings << ";" << nl
-                << "        }" << nl << "    }" << nl;
+                << "            innerRadius " << p.firstRing - 0.5*dr << ";" << nl
+                << "            outerRadius " << p.lastRing + 0.5*dr << ";" << nl
+                << "            spacing     " << solids->d << ";" << nl
+                << "            rings       " << p.rings << ";" << nl
+                << "            perRing     " << p.perRing << ";" << nl;
+            if (slab)
+            {
+                os  << "            zMin        0;" << nl
+                    << "            zMax        " << depth << ";" << nl
+                    << "            layers      " << p.layers << ";" << nl;
+            }
+            os  << "        }" << nl << "    }" << nl;
         }
         os  << "}" << nl;
     };
@@ -442,12 +477,14 @@ int main(int argc, char *argv[])
     solidsFill solids;
     if (c > 0)
     {
-        if (threeD)
+        if (sector || cup)
         {
             FatalIOErrorInFunction(dict)
                 << "Entry 'solidsMassFraction' in dictionary " << dict.name()
-                << ": solids are filled in the annulus2D scene only" << nl
-                << exit(FatalIOError);
+                << ": solids are filled in the annulus2D and slab3D scenes"
+                << " only, not in " << scene
+                << (sector ? "'s sector" : "") << " (the DEM solids have no"
+                << " periodicity round the axis)" << nl << exit(FatalIOError);
         }
         // The densities of the other dictionaries (which can include the
         // geometry now)
@@ -479,69 +516,81 @@ int main(int argc, char *argv[])
         (
             mat, "density", "solids density [kg/m^3]"
         );
-
-        const scalar pi = constant::mathematical::pi;
         const scalar d = 2*R;
+
+        // slab3D: the coupling's search needs two supports (2 h_c each)
+        // in the periodic length
+        if (slab)
+        {
+            scalar hc = 3*d;
+            if (isFile(runTime.path()/runTime.constant()/"couplingProperties"))
+            {
+                IOdictionary couplingDict
+                (
+                    IOobject("couplingProperties", runTime.constant(),
+                        runTime, IOobject::MUST_READ, IOobject::NO_WRITE)
+                );
+                const dictionary* ff = couplingDict.findDict("fluidFraction");
+                if (ff && ff->found("h"))
+                {
+                    hc = slurry::input::readPositive
+                    (
+                        *ff, "h", "coupling smoothing length [m]"
+                    );
+                }
+                else if (ff && ff->found("hByD"))
+                {
+                    hc = d*slurry::input::readPositive
+                    (
+                        *ff, "hByD", "coupling smoothing length over diameter [-]"
+                    );
+                }
+            }
+            minSlab = 4*hc*(1 + 1e-9);
+        }
+
         spec = vm::readViscometerSpec(dict, d);
         derive();
+        if (slab && depth < minSlab*(1 - 1e-6))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'slabThickness' in dictionary " << dict.name()
+                << ": a slab of " << depth << " m is thinner than the two"
+                << " coupling supports (4 h_c = " << minSlab << " m) the"
+                << " coupling's periodic search needs; give at least that"
+                << " or leave the entry out" << nl << exit(FatalIOError);
+        }
         vm::writeInfo(Info, spec);
         solids.d = d;
-        solids.depth = 2*d/3;
         const scalar phi = (c/rhoS)/(c/rhoS + (1 - c)/rhoL);
-        const scalar area = pi*(sqr(Ro) - sqr(Ri));
-        const label target = label(std::round(phi*area/(pi*R*R)));
-        const scalar w = (Ro - Ri) - d;
-        if (!(w >= 0))
+        if (!((Ro - Ri) >= d))
         {
             FatalIOErrorInFunction(demDict)
                 << "The solids (diameter " << d << " m) do not fit in the"
                 << " gap of " << Ro - Ri << " m" << nl << exit(FatalIOError);
         }
-        // Rings of centres from Ri + R to Ro - R, about hexagonal
-        const scalar s0 = d*std::sqrt(pi/(2*std::sqrt(3.0)*phi));
-        label nr = max(label(1), label(std::round(w/(s0*std::sqrt(3.0)/2))) + 1);
-        scalar dr = nr > 1 ? w/(nr - 1) : 0;
-        scalar sTheta = 0;
-        for (;; --nr)
+        solids.packing = vm::packGap(Ri, Ro, d, phi, slab ? depth : 0);
+        const vm::gapPacking& p = solids.packing;
+        if (p.count() == 0 || p.closest < vm::packingClearance*d)
         {
-            dr = nr > 1 ? w/(nr - 1) : 0;
-            sTheta = constant::mathematical::twoPi*0.5*(Ri + Ro)*nr/target;
-            const bool fits =
-                sTheta >= 1.02*d
-             && (nr == 1 || std::sqrt(sqr(dr) + sqr(0.5*sTheta)) >= 1.02*d);
-            if (fits || nr == 1)
-            {
-                if (!fits)
-                {
-                    FatalIOErrorInFunction(dict)
-                        << "Entry 'solidsMassFraction " << c << "' in"
-                        << " dictionary " << dict.name() << ": a volume"
-                        << " fraction of " << phi << " does not fit in rings"
-                        << " of spheres of " << d << " m in the gap" << nl
-                        << exit(FatalIOError);
-                }
-                break;
-            }
+            FatalIOErrorInFunction(dict)
+                << "Entry 'solidsMassFraction " << c << "' in dictionary "
+                << dict.name() << ": a volume fraction of " << phi
+                << " does not fit in staggered rings"
+                << (slab ? " and layers" : "") << " of spheres of " << d
+                << " m in the gap (closest centres " << p.closest/d
+                << " d, at least " << vm::packingClearance << " d needed)"
+                << nl << exit(FatalIOError);
         }
-        solids.rings = nr;
-        solids.spacing = sTheta;
-        solids.ri = nr > 1 ? Ri + R - 0.5*dr : Ri + R;
-        solids.ro = nr > 1 ? Ro - R + 0.5*dr : Ro - R;
-        // The count fillParticles will place
-        for (label k = 0; k < nr; ++k)
-        {
-            const scalar r =
-                solids.ri + (k + 0.5)*(solids.ro - solids.ri)/nr;
-            solids.count +=
-                label(std::round(constant::mathematical::twoPi*r/sTheta));
-        }
-        solids.phi = solids.count*pi*R*R/area;
         write(&solids);
         Info<< "Solids: mass fraction " << c << " with densities " << rhoS
             << " and " << rhoL << " kg/m^3: volume fraction " << phi
-            << " (target " << target << " spheres of " << d << " m); "
-            << solids.count << " spheres in " << nr << " rings, volume"
-            << " fraction " << solids.phi << nl;
+            << " (target " << std::round(p.count()*phi/p.volumeFraction)
+            << " spheres of " << d << " m); " << p.count() << " spheres in "
+            << p.rings << " rings (" << p.perRing << " per ring, "
+            << p.layers << (p.layers == 1 ? " layer" : " layers")
+            << "), volume fraction " << p.volumeFraction
+            << ", closest centres " << p.closest/d << " d" << nl;
     }
 
     if (!(c > 0))
