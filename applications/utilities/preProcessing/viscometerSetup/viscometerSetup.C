@@ -78,7 +78,8 @@ Usage
         length       0.04;          // immersed bob length [m]   (1)
         bottomGap    0.01333;       // cupAndBob3D: bob end to cup bottom [m] (1)
         resolution   10;            // particles across the gap, default 10
-        slabThickness 0.001;        // slab3D, sector3D [m], optional
+        slabThickness 0.001;        // slab3D, sector3D [m], optional (with
+                                    // solids at least 4 h_c)
         sectorAngle  15;            // sector3D, cupAndBob3D [deg], optional
         speeds       (3.5 ... 350); // [rpm]: the fastest sets c0 (1)
         bobWall      bob;           // optional, default bob
