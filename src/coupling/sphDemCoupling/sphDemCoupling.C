@@ -236,6 +236,10 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     {
         fluid_.add<double>("fluidFraction", output, 1.0);
         fluid_.add<vec3>("couplingForce", noFlags, vec3::Zero());
+        // The liquid's own density at the solids: with their fluid
+        // fraction, the DEM model's limit of the explicit momentum
+        // exchange (the liquid gets the solids' impulse back a step late)
+        solids_.add<double>("fluidDensity", noFlags, 0.0);
     }
 }
 
@@ -360,6 +364,10 @@ void Foam::slurry::sphDemCoupling::beforeStep()
     double* beta = solids_.get<double>("dragCoefficient").begin();
     vec3* uAt = solids_.get<vec3>("fluidVelocity").begin();
     double* epsAt = solids_.get<double>("fluidFraction").begin();
+    double* rhoAt =
+        (mode_ == mode::twoWay)
+      ? solids_.get<double>("fluidDensity").begin()
+      : nullptr;
     const double* V = sphereVolume_.data();
     invNorm_.assign(nS, 0);
     double* invNorm = invNorm_.data();
@@ -400,6 +408,10 @@ void Foam::slurry::sphDemCoupling::beforeStep()
                     beta[i] = 0;
                     uAt[i].setZero();
                     epsAt[i] = 1;
+                    if (rhoAt)
+                    {
+                        rhoAt[i] = 0;
+                    }
                     continue;
                 }
                 const double iw = 1/sW;
@@ -426,6 +438,10 @@ void Foam::slurry::sphDemCoupling::beforeStep()
 
                 Fp[i] = -V[i]*gradP;
                 epsAt[i] = eps;
+                if (rhoAt)
+                {
+                    rhoAt[i] = rho;
+                }
                 uAt[i] = u;
                 const double dI = 2*R[i];
                 const double ur = (u - vS[i]).norm();

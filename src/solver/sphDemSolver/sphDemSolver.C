@@ -552,6 +552,8 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false)
     ),
     maxDeltaT_(GREAT),
+    startLimit_(VGREAT),
+    firstStepChecked_(false),
     adjustableWriteInterval_(0),
     stepsTaken_(0),
     checkSeconds_(0),
@@ -691,6 +693,7 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     Info<< "Start: t = " << runTime_.value() << ", step "
         << runTime_.timeIndex() << " from " << startFile_ << nl;
     checkTimeStep();
+    startLimit_ = stableDeltaT();
     Info<< endl;
 
     writeWalls();
@@ -734,22 +737,41 @@ void Foam::slurry::sphDemSolver::evolve()
     }
     backupSeconds_ += secondsSince(t0);
 
+    // With a coupling: the fluid forces on the solids from the state at
+    // the start of the step (before the step is chosen: the drag limits
+    // it), the solids' step, their reaction on the liquid, then the
+    // liquid's step
+    if (coupling_)
+    {
+        coupling_->beforeStep();
+    }
+
     if (adjustTimeStep_)
     {
         runTime_.setDeltaT(adjustedDeltaT(), false);
+    }
+    else if (!firstStepChecked_)
+    {
+        // A fixed step within the limits at the start may exceed the
+        // coupled momentum exchange's, known once the drag is
+        firstStepChecked_ = true;
+        const scalar limit = stableDeltaT();
+        const scalar dt = runTime_.deltaTValue();
+        if (dt > limit && !(dt > startLimit_))
+        {
+            WarningInFunction
+                << "deltaT " << dt << " in system/controlDict exceeds the"
+                << " stability limit " << limit << " of the models with the"
+                << " coupling's drag of the first step (the explicit"
+                << " momentum exchange of dense, heavy solids): the run may"
+                << " go unstable.  Use a smaller deltaT or"
+                << " 'adjustTimeStep yes;'" << nl << endl;
+        }
     }
 
     const scalar tOld = runTime_.value();
     ++runTime_;
     const scalar dt = runTime_.deltaTValue();
-
-    // With a coupling: the fluid forces on the solids from the state at
-    // the start of the step, the solids' step, their reaction on the
-    // liquid, then the liquid's step
-    if (coupling_)
-    {
-        coupling_->beforeStep();
-    }
     for (const label s : stepOrder_)
     {
         t0 = clock::now();

@@ -106,6 +106,11 @@ class sphDemSolver
         bool adjustTimeStep_;
         scalar maxDeltaT_;
 
+        //- Fixed step: the models' limit at the start, and whether the
+        //  first step (the coupling's drag known) has been checked
+        scalar startLimit_;
+        bool firstStepChecked_;
+
         //- Write interval when writeControl is adjustableRunTime (else 0)
         scalar adjustableWriteInterval_;
 

@@ -1146,11 +1146,53 @@ void Foam::slurry::particleModels::dem::start()
 
 Foam::scalar Foam::slurry::particleModels::dem::maxDeltaT() const
 {
+    scalar limit = exchangeLimit();
     if (subSteps_ > 0)
     {
-        return subSteps_*stepLimit_;
+        limit = min(limit, subSteps_*stepLimit_);
     }
-    return VGREAT;
+    return limit;
+}
+
+
+Foam::scalar Foam::slurry::particleModels::dem::exchangeLimit() const
+{
+    if
+    (
+        !set_.found("dragCoefficient")
+     || !set_.found("fluidDensity")
+     || !set_.found("fluidFraction")
+    )
+    {
+        return VGREAT;
+    }
+    // (the masses from the materials: the set may have been sorted since
+    // the last build)
+    const std::size_t n = set_.size();
+    const double* beta = set_.get<double>("dragCoefficient").begin();
+    const double* rhoF = set_.get<double>("fluidDensity").begin();
+    const double* eps = set_.get<double>("fluidFraction").begin();
+    const double* R = set_.get<double>("radius").begin();
+    const std::int64_t* mat = set_.get<std::int64_t>("material").begin();
+    double limit = VGREAT;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!(beta[i] > 0) || !(rhoF[i] > 0) || !(eps[i] > 0 && eps[i] < 1))
+        {
+            continue;
+        }
+        const double rhoS = table_.material(label(mat[i])).density;
+        const double M = (1 - eps[i])*rhoS/(eps[i]*rhoF[i]);
+        if (M > 1)
+        {
+            const double m = 4.0/3.0*demLib::demPi*R[i]*R[i]*R[i]*rhoS;
+            limit = std::min
+            (
+                limit, 0.5*m/beta[i]*std::log((M + 1)/(M - 1))
+            );
+        }
+    }
+    return limit;
 }
 
 

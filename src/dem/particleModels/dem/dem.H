@@ -89,6 +89,25 @@ Description
     the largest of the particles' speed at the start, the free-fall speed
     over the domain's height along gravity and the walls' speed.
 
+    Coupled two-way, the solver step is also limited by the explicit
+    momentum exchange: the solids relax towards the liquid's velocity of
+    the step's start within the step (the sub-steps), and the liquid gets
+    their impulse back at its end.  Over a step the slip r = u - v of a
+    sphere with its liquid then changes by
+    \f$ r' = r\,[e^{-a}(1 + M) - M] \f$, \f$ a = \Delta t\,\beta/m \f$,
+    with M the local mass ratio of solids to liquid,
+    \f$ M = (1 - \varepsilon)\rho_s/(\varepsilon\rho_f) \f$ (the fluid
+    fraction and the liquid's density at the sphere, from the coupling).
+    For M > 1 (dense, heavy solids: about 60 wt% of quartz in water) that
+    is stable only for \f$ a < \ln((M + 1)/(M - 1)) \f$; the step is kept
+    to half of that:
+    \f[
+        \Delta t \le \tfrac12 \frac{m}{\beta}
+            \ln\frac{M + 1}{M - 1} \qquad (M > 1)
+    \f]
+    (exchangeLimit(); without it an 80 wt% slurry in a viscous liquid
+    blows up within 50 steps as the step grows to the viscous limit).
+
     Failure detection: an overlap beyond maxOverlap times the radius
     (smaller radius of a pair) stops the run (the solver then writes the
     last good state).
@@ -556,6 +575,10 @@ public:
         }
         void start() override;
         scalar maxDeltaT() const override;
+
+        //- The limit of the explicit momentum exchange with a two-way
+        //  coupled liquid (VGREAT uncoupled or where M <= 1) [s]
+        scalar exchangeLimit() const;
         void evolve(const scalar t, const scalar dt) override;
         std::string check() const override;
         std::vector<particleSet*> stateSets() override;
