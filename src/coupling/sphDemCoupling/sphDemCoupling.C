@@ -237,8 +237,9 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
         fluid_.add<double>("fluidFraction", output, 1.0);
         fluid_.add<vec3>("couplingForce", noFlags, vec3::Zero());
         // The liquid's own density at the solids: with their fluid
-        // fraction, the DEM model's limit of the explicit momentum
-        // exchange (the liquid gets the solids' impulse back a step late)
+        // fraction, the mass ratio of solids to liquid of the DEM model's
+        // semi-implicit exchange (the liquid round a sphere gives up the
+        // momentum the sphere gains)
         solids_.add<double>("fluidDensity", noFlags, 0.0);
     }
 }

@@ -738,8 +738,8 @@ void Foam::slurry::sphDemSolver::evolve()
     backupSeconds_ += secondsSince(t0);
 
     // With a coupling: the fluid forces on the solids from the state at
-    // the start of the step (before the step is chosen: the drag limits
-    // it), the solids' step, their reaction on the liquid, then the
+    // the start of the step (before the step is chosen, which may depend
+    // on them), the solids' step, their reaction on the liquid, then the
     // liquid's step
     if (coupling_)
     {
@@ -752,8 +752,9 @@ void Foam::slurry::sphDemSolver::evolve()
     }
     else if (!firstStepChecked_)
     {
-        // A fixed step within the limits at the start may exceed the
-        // coupled momentum exchange's, known once the drag is
+        // A fixed step within the limits at the start may exceed them
+        // once the first step's fields (viscosity, the coupling's drag)
+        // are known
         firstStepChecked_ = true;
         const scalar limit = stableDeltaT();
         const scalar dt = runTime_.deltaTValue();
@@ -761,11 +762,9 @@ void Foam::slurry::sphDemSolver::evolve()
         {
             WarningInFunction
                 << "deltaT " << dt << " in system/controlDict exceeds the"
-                << " stability limit " << limit << " of the models with the"
-                << " coupling's drag of the first step (the explicit"
-                << " momentum exchange of dense, heavy solids): the run may"
-                << " go unstable.  Use a smaller deltaT or"
-                << " 'adjustTimeStep yes;'" << nl << endl;
+                << " stability limit " << limit << " of the models at the"
+                << " first step: the run may go unstable.  Use a smaller"
+                << " deltaT or 'adjustTimeStep yes;'" << nl << endl;
         }
     }
 

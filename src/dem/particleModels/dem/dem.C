@@ -742,6 +742,11 @@ Foam::slurry::particleModels::dem::fluidLoads()
         fl.fluidVelocity = set_.get<vec3>("fluidVelocity").begin();
         fl.meanDrag = set_.get<vec3>("dragForce").begin();
         fl.last = set_.get<vec3>("fluidForceLast").begin();
+        if (loading_.size() == set_.size() && !loading_.empty())
+        {
+            fl.loading = loading_.data();
+            fl.startVelocity = startVelocity_.data();
+        }
     }
     return fl;
 }
@@ -840,7 +845,12 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
             // the next, so the impulse of the solver step is the sum of
             // the half-step kicks of the previous and the new force; its
             // mean ('dragForce') is what the fluid gets back, exactly
+            // (the liquid round the particle gives up what it gains)
             vec3 f = fl.beta[i]*(fl.fluidVelocity[i] - v[i]);
+            if (fl.loading)
+            {
+                f -= (fl.beta[i]*fl.loading[i])*(v[i] - fl.startVelocity[i]);
+            }
             if (fl.held)
             {
                 f += fl.held[i];
@@ -1146,53 +1156,11 @@ void Foam::slurry::particleModels::dem::start()
 
 Foam::scalar Foam::slurry::particleModels::dem::maxDeltaT() const
 {
-    scalar limit = exchangeLimit();
     if (subSteps_ > 0)
     {
-        limit = min(limit, subSteps_*stepLimit_);
+        return subSteps_*stepLimit_;
     }
-    return limit;
-}
-
-
-Foam::scalar Foam::slurry::particleModels::dem::exchangeLimit() const
-{
-    if
-    (
-        !set_.found("dragCoefficient")
-     || !set_.found("fluidDensity")
-     || !set_.found("fluidFraction")
-    )
-    {
-        return VGREAT;
-    }
-    // (the masses from the materials: the set may have been sorted since
-    // the last build)
-    const std::size_t n = set_.size();
-    const double* beta = set_.get<double>("dragCoefficient").begin();
-    const double* rhoF = set_.get<double>("fluidDensity").begin();
-    const double* eps = set_.get<double>("fluidFraction").begin();
-    const double* R = set_.get<double>("radius").begin();
-    const std::int64_t* mat = set_.get<std::int64_t>("material").begin();
-    double limit = VGREAT;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (!(beta[i] > 0) || !(rhoF[i] > 0) || !(eps[i] > 0 && eps[i] < 1))
-        {
-            continue;
-        }
-        const double rhoS = table_.material(label(mat[i])).density;
-        const double M = (1 - eps[i])*rhoS/(eps[i]*rhoF[i]);
-        if (M > 1)
-        {
-            const double m = 4.0/3.0*demLib::demPi*R[i]*R[i]*R[i]*rhoS;
-            limit = std::min
-            (
-                limit, 0.5*m/beta[i]*std::log((M + 1)/(M - 1))
-            );
-        }
-    }
-    return limit;
+    return VGREAT;
 }
 
 
@@ -1208,20 +1176,52 @@ void Foam::slurry::particleModels::dem::evolve
         rebuild(true);
     }
 
+    // Coupled: the local mass ratio of solids to liquid and the
+    // velocities of the step's start, for the semi-implicit exchange
+    const std::size_t np = set_.size();
+    loading_.clear();
+    startVelocity_.clear();
+    if
+    (
+        set_.found("dragCoefficient")
+     && set_.found("fluidDensity")
+     && set_.found("fluidFraction")
+    )
+    {
+        const double* rhoF = set_.get<double>("fluidDensity").begin();
+        const double* eps = set_.get<double>("fluidFraction").begin();
+        const double* R = set_.get<double>("radius").begin();
+        loading_.resize(np);
+        for (std::size_t i = 0; i < np; ++i)
+        {
+            const double rhoS = mass_[i]/(4.0/3.0*demLib::demPi*R[i]*R[i]*R[i]);
+            loading_[i] =
+                (rhoF[i] > 0 && eps[i] > 0 && eps[i] < 1)
+              ? (1 - eps[i])*rhoS/(eps[i]*rhoF[i])
+              : 0;
+        }
+        startVelocity_.assign(set_.velocity(), set_.velocity() + np);
+    }
+
     label n = subSteps_;
     if (n <= 0)
     {
-        // The contact limit, and half the drag relaxation time m/beta of
-        // the fastest-relaxing particle (explicit drag is stable below 2)
+        // The contact limit, and half the drag relaxation time
+        // m/(beta (1 + M)) of the fastest-relaxing particle (explicit drag
+        // is stable below 2)
         double limit = stepLimit_;
         const fluidLoad fl = fluidLoads();
         if (fl.beta)
         {
-            for (std::size_t i = 0; i < set_.size(); ++i)
+            for (std::size_t i = 0; i < np; ++i)
             {
                 if (fl.beta[i] > 0)
                 {
-                    limit = std::min(limit, 0.5*mass_[i]/fl.beta[i]);
+                    const double M = fl.loading ? fl.loading[i] : 0;
+                    limit = std::min
+                    (
+                        limit, 0.5*mass_[i]/(fl.beta[i]*(1 + M))
+                    );
                 }
             }
         }

@@ -89,24 +89,26 @@ Description
     the largest of the particles' speed at the start, the free-fall speed
     over the domain's height along gravity and the walls' speed.
 
-    Coupled two-way, the solver step is also limited by the explicit
-    momentum exchange: the solids relax towards the liquid's velocity of
-    the step's start within the step (the sub-steps), and the liquid gets
-    their impulse back at its end.  Over a step the slip r = u - v of a
-    sphere with its liquid then changes by
-    \f$ r' = r\,[e^{-a}(1 + M) - M] \f$, \f$ a = \Delta t\,\beta/m \f$,
-    with M the local mass ratio of solids to liquid,
-    \f$ M = (1 - \varepsilon)\rho_s/(\varepsilon\rho_f) \f$ (the fluid
-    fraction and the liquid's density at the sphere, from the coupling).
-    For M > 1 (dense, heavy solids: about 60 wt% of quartz in water) that
-    is stable only for \f$ a < \ln((M + 1)/(M - 1)) \f$; the step is kept
-    to half of that:
+    Coupled two-way, the drag on a sphere is that of its slip with the
+    liquid round it, and that liquid takes up the momentum the sphere
+    gains: the solids' impulse goes back to the liquid at the end of the
+    solver step, and within the step the drag sees the liquid's velocity
+    of the step's start less that share (semi-implicit exchange),
     \f[
-        \Delta t \le \tfrac12 \frac{m}{\beta}
-            \ln\frac{M + 1}{M - 1} \qquad (M > 1)
+        \mathbf{f} = \beta\,\big(\mathbf{u}_f
+            - M (\mathbf{v} - \mathbf{v}^0) - \mathbf{v}\big),
+        \qquad M = \frac{(1 - \varepsilon)\rho_s}{\varepsilon\rho_f}
     \f]
-    (exchangeLimit(); without it an 80 wt% slurry in a viscous liquid
-    blows up within 50 steps as the step grows to the viscous limit).
+    with M the local mass ratio of solids to liquid (the fluid fraction
+    and the liquid's density at the sphere, from the coupling) and
+    \f$ \mathbf{v}^0 \f$ the sphere's velocity at the step's start.  The
+    slip then relaxes at the two-body rate \f$ \beta (1 + M)/m \f$ for
+    any step (the sub-steps resolve half of \f$ m/(\beta (1 + M)) \f$).
+    Held explicitly (M = 0) the slip would change by
+    \f$ e^{-a}(1 + M) - M \f$ per step (a = dt beta/m), unstable for
+    \f$ a > \ln((M + 1)/(M - 1)) \f$ when M > 1: dense, heavy solids
+    (above about 60 wt% of quartz in water), where an 80 wt% slurry in a
+    viscous liquid blew up in 50 steps.
 
     Failure detection: an overlap beyond maxOverlap times the radius
     (smaller radius of a pair) stops the run (the solver then writes the
@@ -261,6 +263,12 @@ public:
         const vec3* fluidVelocity = nullptr;
         vec3* meanDrag = nullptr;
         vec3* last = nullptr;
+
+        //- Semi-implicit exchange: the local mass ratio of solids to
+        //  liquid M and the velocities at the solver step's start (null:
+        //  the liquid's velocity held)
+        const double* loading = nullptr;
+        const vec3* startVelocity = nullptr;
     };
 
     //- A wall (or one triangle of it) near a particle
@@ -419,6 +427,11 @@ private:
         std::vector<double> invMass_;
         std::vector<double> invInertia_;
 
+        //- Of the solver step (coupled): mass ratio of solids to liquid
+        //  round each particle, and its velocity at the step's start
+        std::vector<double> loading_;
+        std::vector<vec3> startVelocity_;
+
         //- Force and torque sums of the pair sweep
         struct bodyLoad
         {
@@ -575,10 +588,6 @@ public:
         }
         void start() override;
         scalar maxDeltaT() const override;
-
-        //- The limit of the explicit momentum exchange with a two-way
-        //  coupled liquid (VGREAT uncoupled or where M <= 1) [s]
-        scalar exchangeLimit() const;
         void evolve(const scalar t, const scalar dt) override;
         std::string check() const override;
         std::vector<particleSet*> stateSets() override;
