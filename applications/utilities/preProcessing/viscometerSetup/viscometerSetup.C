@@ -35,9 +35,10 @@ Description
         a sphere of the layer counts for the area of its disc and the 2D
         fluid fraction is the discs' area fraction; slab3D: empty) and
         solidsMassFraction (for rheologyProperties).
-        The solids need DEM periodicity round the axis in sector3D, and
-        cupAndBob3D's sector, which DEM does not have: those scenes take
-        no solids.
+        The solids would need DEM periodicity round the axis in sector3D
+        and in cupAndBob3D's sector, which DEM does not have, and the
+        whole cup's fill (gap and bottom) is not written: those scenes
+        take no solids.
     The case dictionaries use it as
     \verbatim
         #include "viscometerGeometry"         // in constant/
@@ -483,9 +484,15 @@ int main(int argc, char *argv[])
             FatalIOErrorInFunction(dict)
                 << "Entry 'solidsMassFraction' in dictionary " << dict.name()
                 << ": solids are filled in the annulus2D and slab3D scenes"
-                << " only, not in " << scene
-                << (sector ? "'s sector" : "") << " (the DEM solids have no"
-                << " periodicity round the axis)" << nl << exit(FatalIOError);
+                << " only, not in " << scene << " ("
+                << (
+                       sector
+                     ? "a sector needs the DEM solids periodic round the"
+                       " axis, which they are not"
+                     : "the solids' fill of the whole cup, gap and bottom,"
+                       " is not written yet"
+                   )
+                << ")" << nl << exit(FatalIOError);
         }
         // The densities of the other dictionaries (which can include the
         // geometry now)
