@@ -235,7 +235,8 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     if (mode_ == mode::twoWay)
     {
         fluid_.add<double>("fluidFraction", output, 1.0);
-        fluid_.add<vec3>("couplingForce", noFlags, vec3::Zero());
+        // (restart: the liquid's step limit of the next step reads it)
+        fluid_.add<vec3>("couplingForce", restart, vec3::Zero());
         // The liquid's own density at the solids: with their fluid
         // fraction, the mass ratio of solids to liquid of the DEM model's
         // semi-implicit exchange (the liquid round a sphere gives up the

@@ -954,13 +954,20 @@ Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
     const vec3* v = set_.velocity();
     const vec3* a = set_.get<vec3>("acceleration").begin();
     const double* mu = set_.get<double>("viscosity").begin();
+    // (a coupling's reaction of the last step accelerates the liquid too)
+    const vec3* fc =
+        set_.found("couplingForce")
+      ? set_.get<vec3>("couplingForce").begin()
+      : nullptr;
+    const double* m = set_.get<double>("mass").begin();
     double v2 = 0, a2 = 0, muMax = 0;
 
     #pragma omp parallel for reduction(max:v2, a2, muMax) schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         v2 = std::max(v2, v[i].squaredNorm());
-        a2 = std::max(a2, a[i].squaredNorm());
+        const vec3 ai = fc ? vec3(a[i] + fc[i]/m[i]) : a[i];
+        a2 = std::max(a2, ai.squaredNorm());
         muMax = std::max(muMax, mu[i]);
     }
     for (const vec3& w : wv_)
