@@ -1107,6 +1107,29 @@ std::string Foam::slurry::particleModels::sph::check() const
         return os.str();
     }
 
+    // Faster than sound: the weakly compressible liquid (Mach < 0.1 by
+    // its c0) has broken down locally, whatever its density says yet
+    const vec3* v = set_.velocity();
+    const double c2 = eos_.c0*eos_.c0;
+    std::size_t fast = n;
+    #pragma omp parallel for reduction(min:fast) schedule(static) if(n >= parallelThreshold)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!(v[i].squaredNorm() <= c2))
+        {
+            fast = std::min(fast, i);
+        }
+    }
+    if (fast < n)
+    {
+        std::ostringstream os;
+        os  << "particle " << set_.id()[fast] << " at " << str(x[fast])
+            << " moves at " << v[fast].norm() << " m/s, faster than the"
+            << " speed of sound " << eos_.c0 << " m/s (the weakly"
+            << " compressible liquid has broken down there)";
+        return os.str();
+    }
+
     forAll(walls_, w)
     {
         const wallMotion::pose p = walls_[w].motion().at(time_);

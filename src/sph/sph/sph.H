@@ -114,9 +114,10 @@ Description
     the list was built (restarts stay bit-identical, any skin gives the
     same bits).
 
-    Failure detection: a particle beyond a wall, or a density outside
-    \f$ \rho_0 (1 \pm \f$ maxDensityVariation\f$ ) \f$, stops the run (the
-    solver then writes the last good state).
+    Failure detection: a density outside
+    \f$ \rho_0 (1 \pm \f$ maxDensityVariation\f$ ) \f$, a particle faster
+    than the speed of sound c0, or a particle beyond a wall stops the run
+    (the solver then writes the last good state).
 
 Usage
     constant/sphProperties:
