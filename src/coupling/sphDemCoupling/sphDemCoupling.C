@@ -73,8 +73,11 @@ void Foam::slurry::sphDemCoupling::search()
                 << err.what() << nl << exit(FatalIOError);
         }
     }
-    fluidCells_->build(fluid_.position(), fluid_.size());
-    solidCells_->build(solids_.position(), solids_.size());
+    // (with a sector: the particles and their images within the support)
+    fluidImages_.choose(fluid_.position(), fluid_.size(), rc);
+    solidImages_.choose(solids_.position(), solids_.size(), rc);
+    fluidCells_->build(fluidImages_.x(), fluidImages_.size());
+    solidCells_->build(solidImages_.x(), solidImages_.size());
 }
 
 
@@ -94,8 +97,10 @@ void Foam::slurry::sphDemCoupling::updateVolumes()
 
 void Foam::slurry::sphDemCoupling::fluidFraction()
 {
+    // (the solids and their images, as the cells were built on)
+    solidImages_.copy(volume_.data(), volumeAll_);
     const vec3* xF = fluid_.position();
-    const vec3* xS = solids_.position();
+    const vec3* xS = solidImages_.x();
     const cellLinkedList& cells = *solidCells_;
     const auto forSolid = [&](std::size_t a, const auto& visit)
     {
@@ -114,7 +119,7 @@ void Foam::slurry::sphDemCoupling::fluidFraction()
         {
             return fluidFractionSweep
             (
-                K, kernel_->epsMin(), fluid_.size(), volume_.data(),
+                K, kernel_->epsMin(), fluid_.size(), volumeAll_.data(),
                 forSolid, fluid_.get<double>("fluidFraction").begin()
             );
         }
@@ -128,7 +133,8 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
 (
     const Time& runTime,
     const domainBox& domain,
-    std::vector<std::unique_ptr<particleSet>>& sets
+    std::vector<std::unique_ptr<particleSet>>& sets,
+    const std::shared_ptr<const sectorPeriodicity>& sector
 )
 :
     dict_
@@ -153,6 +159,9 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     fluid_(findSet(sets, dict_, "fluid")),
     solids_(findSet(sets, dict_, "solids")),
     drag_(dragModel::New(dict_)),
+    sector_(sector),
+    fluidImages_(sector.get()),
+    solidImages_(sector.get()),
     depth_(1),
     nOrphans_(0),
     nClipped_(0),
@@ -347,10 +356,13 @@ void Foam::slurry::sphDemCoupling::beforeStep()
     {
         fluidFraction();
     }
-    xStart_.assign(solids_.position(), solids_.position() + nS);
 
-    const vec3* xF = fluid_.position();
-    const vec3* uF = fluid_.velocity();
+    // The liquid and its images: positions, turned velocities, and the
+    // particle of each for the scalar fields
+    const vec3* xF = fluidImages_.x();
+    const std::uint32_t* src = fluidImages_.index();
+    fluidImages_.turnedCopy(fluid_.velocity(), fluidVelocityAll_);
+    const vec3* uF = fluidVelocityAll_.data();
     const double* mF = fluid_.get<double>("mass").begin();
     const double* rhoF = fluid_.get<double>("density").begin();
     const double* pF = fluid_.get<double>("pressure").begin();
@@ -391,8 +403,9 @@ void Foam::slurry::sphDemCoupling::beforeStep()
                 cells.forNeighboursOfPoint
                 (
                     xS[i], xF,
-                    [&](std::size_t a, const vec3&, double r2)
+                    [&](std::size_t k, const vec3&, double r2)
                     {
+                        const std::size_t a = src[k];
                         const double W = K.W(std::sqrt(r2));
                         const double e = epsF ? epsF[a] : 1.0;
                         sW += W;
@@ -400,7 +413,7 @@ void Foam::slurry::sphDemCoupling::beforeStep()
                         sRho += W*rhoF[a]/e;
                         sMu += W*muF[a];
                         sP += W*pF[a];
-                        sU += W*uF[a];
+                        sU += W*uF[k];
                     }
                 );
                 if (!(sW > 0))
@@ -430,8 +443,9 @@ void Foam::slurry::sphDemCoupling::beforeStep()
                 cells.forNeighboursOfPoint
                 (
                     xS[i], xF,
-                    [&](std::size_t a, const vec3& d, double r2)
+                    [&](std::size_t k, const vec3& d, double r2)
                     {
+                        const std::size_t a = src[k];
                         const double Va = mF[a]/rhoF[a];
                         gradP += (Va*(pF[a] - p)*K.F(std::sqrt(r2)))*d;
                     }
@@ -487,10 +501,13 @@ void Foam::slurry::sphDemCoupling::afterSolids()
         reaction_[i] = J[i]/depth_;
     }
 
-    // Spread with the weights of beforeStep (the solids' positions then):
-    // the same pairs and kernel values, so sum_a f_a = -sum_i F_i
+    // Spread with the weights of beforeStep (the solids' positions then,
+    // and their images then, the reaction turned with them): the same
+    // pairs and kernel values, so sum_a f_a = -sum_i F_i
+    solidImages_.turnedCopy(reaction_.data(), reactionAll_);
+    solidImages_.copy(invNorm_.data(), invNormAll_);
     const vec3* xF = fluid_.position();
-    const vec3* xs0 = xStart_.data();
+    const vec3* xs0 = solidImages_.x();
     const cellLinkedList& cells = *solidCells_;
     const auto forSolid = [&](std::size_t a, const auto& visit)
     {
@@ -509,7 +526,7 @@ void Foam::slurry::sphDemCoupling::afterSolids()
         {
             spreadReactionSweep
             (
-                K, fluid_.size(), invNorm_.data(), reaction_.data(),
+                K, fluid_.size(), invNormAll_.data(), reactionAll_.data(),
                 forSolid, fluid_.get<vec3>("couplingForce").begin()
             );
             return 0;
@@ -539,6 +556,13 @@ void Foam::slurry::sphDemCoupling::writeInfo(Ostream& os) const
     if (domain_.dimension() == 2)
     {
         os  << "    2D: solids' layer depth " << depth_ << " m" << nl;
+    }
+    if (sector_)
+    {
+        os  << "    rotational periodicity: the searches see the images of"
+            << " both sets across the seams (" << fluidImages_.size()
+            - fluid_.size() << " of the liquid, " << solidImages_.size()
+            - solids_.size() << " of the solids)" << nl;
     }
 }
 

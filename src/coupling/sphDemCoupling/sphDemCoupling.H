@@ -43,6 +43,11 @@ Description
         the momentum of liquid plus solids is conserved to round-off;
         oneWay: the liquid does not see the solids (eps = 1, no reaction).
 
+    With the domain's rotational periodicity (a sector standing for the
+    whole) the searches see the images of the liquid and of the solids
+    across the seams (couplingImages): the liquid's velocity turned with
+    its images, a solid image's reaction turned onto the liquid near it.
+
     In 2D the liquid is a slab of unit depth and the solids are spheres
     in a layer of thickness 'depth' (couplingProperties, 2D only): a
     sphere counts for V_i/depth in the 2D-normalised fluid fraction, gets
@@ -82,6 +87,7 @@ SourceFiles
 #include "domainBox.H"
 #include "cellLinkedList.H"
 #include "couplingKernel.H"
+#include "couplingImages.H"
 #include "dragModel.H"
 #include "rheologyModel.H"
 #include "IOdictionary.H"
@@ -124,6 +130,13 @@ private:
         std::unique_ptr<cellLinkedList> fluidCells_;
         std::unique_ptr<cellLinkedList> solidCells_;
 
+        //- Rotational periodicity of the domain (null: none), and the
+        //  liquid and the solids with their images across its seams, as
+        //  the cells above were built on
+        std::shared_ptr<const sectorPeriodicity> sector_;
+        couplingImages fluidImages_;
+        couplingImages solidImages_;
+
 
     // Scratch and diagnostics (per DEM particle)
 
@@ -131,8 +144,11 @@ private:
         std::vector<double> volume_;       //- V_i (3D), V_i/depth (2D)
         std::vector<double> sphereVolume_; //- V_i
         double depth_;                     //- 2D: layer depth (3D: 1)
-        std::vector<vec3> xStart_;         //- positions at beforeStep
         std::vector<vec3> reaction_;       //- impulse/dt spread to the liquid
+        std::vector<vec3> reactionAll_;    //- of the solids and their images
+        std::vector<double> invNormAll_;
+        std::vector<double> volumeAll_;
+        std::vector<vec3> fluidVelocityAll_;
         std::size_t nOrphans_;
         std::size_t nClipped_;
         double seconds_;
@@ -160,11 +176,14 @@ public:
 
     // Constructors
 
+        //- The coupling of two of the sets, in the domain (and the
+        //  domain's sector: null, none)
         sphDemCoupling
         (
             const Time& runTime,
             const domainBox& domain,
-            std::vector<std::unique_ptr<particleSet>>& sets
+            std::vector<std::unique_ptr<particleSet>>& sets,
+            const std::shared_ptr<const sectorPeriodicity>& sector = nullptr
         );
 
 
@@ -175,6 +194,10 @@ public:
 
         const particleSet& fluid() const { return fluid_; }
         const particleSet& solids() const { return solids_; }
+
+        //- 2D: the thickness of the layer the solids stand for [m]
+        //  (3D: 1, the solids are what they are)
+        double depth() const { return depth_; }
 
         //- After the state is loaded, before the models start: the fluid
         //  fraction, and on a fresh start the liquid's mass and density

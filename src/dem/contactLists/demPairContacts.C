@@ -39,6 +39,7 @@ Foam::slurry::dem::pairContactList::pairContactList(const std::string& name)
 :
     state_(name),
     saved_(name),
+    turns_(false),
     built_(false),
     nBuilds_(0),
     nCarried_(0)
@@ -57,6 +58,17 @@ Foam::slurry::dem::pairContactList::pairContactList(const std::string& name)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::slurry::dem::pairContactList::enableTurns()
+{
+    if (!turns_)
+    {
+        turns_ = true;
+        state_.add<std::int64_t>("turn", restart, 0);
+        saved_.add<std::int64_t>("turn", restart, 0);
+    }
+}
+
 
 bool Foam::slurry::dem::pairContactList::valid
 (
@@ -97,16 +109,23 @@ Foam::slurry::dem::pairContactList::checkpointState()
     const std::int64_t* J = state_.get<std::int64_t>("idJ").begin();
     const vec3* S = tangentialOverlap();
     const vec3* M = rollingTorque();
+    const std::int64_t* T = turns_ ? turn() : nullptr;
 
     // One pass, appending (the backup of the solver asks every step)
     std::vector<std::int64_t>& sI = saved_.get<std::int64_t>("idI").values();
     std::vector<std::int64_t>& sJ = saved_.get<std::int64_t>("idJ").values();
     std::vector<vec3>& sS = saved_.get<vec3>("tangentialOverlap").values();
     std::vector<vec3>& sM = saved_.get<vec3>("rollingTorque").values();
+    std::vector<std::int64_t>* sT =
+        turns_ ? &saved_.get<std::int64_t>("turn").values() : nullptr;
     sI.clear();
     sJ.clear();
     sS.clear();
     sM.clear();
+    if (sT)
+    {
+        sT->clear();
+    }
     for (std::size_t k = 0; k < np; ++k)
     {
         if (hasHistory(S[k], M[k]))
@@ -115,6 +134,10 @@ Foam::slurry::dem::pairContactList::checkpointState()
             sJ.push_back(J[k]);
             sS.push_back(S[k]);
             sM.push_back(M[k]);
+            if (sT)
+            {
+                sT->push_back(T[k]);
+            }
         }
     }
     saved_.resize(sI.size());
@@ -129,20 +152,29 @@ void Foam::slurry::dem::pairContactList::build
     const double* R,
     const std::int64_t* id,
     const std::size_t n,
-    const double skin
+    const double skin,
+    const imageSet& images
 )
 {
-    if (n > std::size_t(UINT32_MAX))
+    const std::size_t nImages = images.size;
+    const std::size_t nAll = n + nImages;
+    if (nAll > std::size_t(UINT32_MAX))
     {
         throw std::length_error("pairContactList: more than 2^32 particles");
     }
+    if (nImages && !turns_)
+    {
+        throw std::logic_error("pairContactList: images without turns");
+    }
 
     // 1. The histories of the state, by the current index of the partner
-    //    with the smaller index
+    //    with the smaller index (a pair across a seam: by its first
+    //    partner, the pair as stored)
     struct carried
     {
         std::uint32_t partner;
         std::uint32_t old;
+        std::int32_t turn;
         bool flip;
     };
 
@@ -152,6 +184,7 @@ void Foam::slurry::dem::pairContactList::build
     const std::size_t nOld = state_.size();
     const std::int64_t* oI = state_.get<std::int64_t>("idI").begin();
     const std::int64_t* oJ = state_.get<std::int64_t>("idJ").begin();
+    const std::int64_t* oT = turns_ ? turn() : nullptr;
     const vec3* oS = tangentialOverlap();
     const vec3* oM = rollingTorque();
 
@@ -165,11 +198,12 @@ void Foam::slurry::dem::pairContactList::build
         }
         const std::int64_t a = map(oI[k]);
         const std::int64_t b = map(oJ[k]);
-        if (a < 0 || b < 0 || a == b)
+        const bool acrossSeam = oT && oT[k] != 0;
+        if (a < 0 || b < 0 || (a == b && !acrossSeam))
         {
             continue;
         }
-        oldLo[k] = std::min(a, b);
+        oldLo[k] = acrossSeam ? a : std::min(a, b);
         ++oldStart[oldLo[k] + 1];
     }
     for (std::size_t p = 0; p < n; ++p)
@@ -187,13 +221,21 @@ void Foam::slurry::dem::pairContactList::build
             }
             const std::int64_t a = map(oI[k]);
             const std::int64_t b = map(oJ[k]);
+            const std::int32_t t = oT ? std::int32_t(oT[k]) : 0;
             oldRows[fill[oldLo[k]]++] =
-                {std::uint32_t(std::max(a, b)), std::uint32_t(k), a > b};
+                t != 0
+              ? carried{std::uint32_t(b), std::uint32_t(k), t, false}
+              : carried{std::uint32_t(std::max(a, b)), std::uint32_t(k), 0, a > b};
         }
     }
 
-    // 2. The pairs within the skin, rows ascending in j
-    cells.build(x, n);
+    // 2. The pairs within the skin, rows ascending in j (the images
+    //    after the particles); of a contact across half the turns (two
+    //    equal views) the one whose first partner has the smaller id
+    cells.build(x, nAll);
+    const std::uint32_t* src = images.source;
+    const int* iturn = images.turn;
+    const int S = images.sectors;
 
     int nThreads = 1;
     #ifdef _OPENMP
@@ -230,6 +272,21 @@ void Foam::slurry::dem::pairContactList::build
                 {
                     if (j > i)
                     {
+                        if (j >= n)
+                        {
+                            const std::size_t g = j - n;
+                            if
+                            (
+                                iturn[g] <= 0
+                             || (
+                                    2*iturn[g] == S && src[g] != i
+                                 && id[src[g]] < id[i]
+                                )
+                            )
+                            {
+                                return;
+                            }
+                        }
                         const double c = Ri + R[j];
                         if (r2 < c*c)
                         {
@@ -253,7 +310,7 @@ void Foam::slurry::dem::pairContactList::build
 
     first_.resize(np);
     second_.resize(np);
-    std::vector<std::int64_t> newI(np), newJ(np);
+    std::vector<std::int64_t> newI(np), newJ(np), newT(turns_ ? np : 0);
     std::vector<vec3> newS(np, vec3::Zero()), newM(np, vec3::Zero());
     std::size_t nCarried = 0;
 
@@ -272,15 +329,22 @@ void Foam::slurry::dem::pairContactList::build
             for (std::size_t k = rowStart_[i]; k < rowStart_[i + 1]; ++k)
             {
                 const std::uint32_t j = buf[b++];
+                const bool image = (j >= n);
+                const std::uint32_t partner = image ? src[j - n] : j;
+                const std::int32_t pt = image ? iturn[j - n] : 0;
                 first_[k] = std::uint32_t(i);
                 second_[k] = j;
                 newI[k] = id[i];
-                newJ[k] = id[j];
+                newJ[k] = id[partner];
+                if (turns_)
+                {
+                    newT[k] = pt;
+                }
 
                 // 3. Carry the history (i's side; flipped if stored as j's)
                 for (std::size_t c = oldStart[i]; c < oldStart[i + 1]; ++c)
                 {
-                    if (oldRows[c].partner == j)
+                    if (oldRows[c].partner == partner && oldRows[c].turn == pt)
                     {
                         const std::uint32_t o = oldRows[c].old;
                         newS[k] = oldRows[c].flip ? vec3(-oS[o]) : oS[o];
@@ -297,16 +361,21 @@ void Foam::slurry::dem::pairContactList::build
     state_.resize(np);
     state_.get<std::int64_t>("idI").values().swap(newI);
     state_.get<std::int64_t>("idJ").values().swap(newJ);
+    if (turns_)
+    {
+        state_.get<std::int64_t>("turn").values().swap(newT);
+    }
     state_.get<vec3>("tangentialOverlap").values().swap(newS);
     state_.get<vec3>("rollingTorque").values().swap(newM);
 
-    // 4. Pairs by their second partner, ascending in the first
-    secondStart_.assign(n + 1, 0);
+    // 4. Pairs by their second partner (particle or image), ascending in
+    //    the first
+    secondStart_.assign(nAll + 1, 0);
     for (std::size_t k = 0; k < np; ++k)
     {
         ++secondStart_[second_[k] + 1];
     }
-    for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t p = 0; p < nAll; ++p)
     {
         secondStart_[p + 1] += secondStart_[p];
     }
@@ -325,6 +394,70 @@ void Foam::slurry::dem::pairContactList::build
     ids_.assign(id, id + n);
     built_ = true;
     ++nBuilds_;
+}
+
+
+void Foam::slurry::dem::pairContactList::turnHistories
+(
+    const std::int64_t* id,
+    const std::size_t n,
+    const int* wrapped,
+    const int sectors,
+    const std::vector<Eigen::Matrix3d>& turns
+)
+{
+    if (!turns_)
+    {
+        throw std::logic_error("pairContactList: turnHistories without turns");
+    }
+    idMap map;
+    map.build(id, n);
+    const auto R = [&](const int k) -> const Eigen::Matrix3d&
+    {
+        return turns[std::size_t(k + sectors - 1)];
+    };
+
+    const std::size_t np = state_.size();
+    std::int64_t* I = state_.get<std::int64_t>("idI").begin();
+    std::int64_t* J = state_.get<std::int64_t>("idJ").begin();
+    std::int64_t* T = state_.get<std::int64_t>("turn").begin();
+    vec3* S = tangentialOverlap();
+    vec3* M = rollingTorque();
+    for (std::size_t k = 0; k < np; ++k)
+    {
+        const std::int64_t a = map(I[k]);
+        const std::int64_t b = map(J[k]);
+        if (a < 0 || b < 0)
+        {
+            continue;
+        }
+        const int wa = wrapped[a], wb = wrapped[b];
+        if (wa == 0 && wb == 0)
+        {
+            continue;
+        }
+
+        // i turned by wa, j by wb: j's image that i touches is now j's
+        // turn t + wa - wb, and i's side turned by wa
+        const int t = canonicalTurn(int(T[k]) + wa - wb, sectors);
+        vec3 s = wa ? vec3(R(wa)*S[k]) : S[k];
+        vec3 m = wa ? vec3(R(wa)*M[k]) : M[k];
+        if (t < 0 || (2*t == sectors && I[k] > J[k]))
+        {
+            // The other view: j with i's image, j's side in j's frame
+            const int back = canonicalTurn(-t, sectors);
+            std::swap(I[k], J[k]);
+            T[k] = back;
+            S[k] = -(R(-t)*s);
+            M[k] = -(R(-t)*m);
+        }
+        else
+        {
+            T[k] = t;
+            S[k] = s;
+            M[k] = m;
+        }
+    }
 }
 
 

@@ -27,6 +27,20 @@ Description
     every pair that is still listed over by particle id, so neither a
     reordering of the particles nor a restart loses a contact.
 
+    Rotational periodicity (enableTurns()): the positions of the search
+    are those of the particles, x[0, n), then of their images, x[n ..),
+    image g being particle source[g] turned by turn[g] sector angles
+    about the axis (rotationalImages).  A pair (i, image g) stands for
+    the contact of i with the image of source[g]; the canonical form of
+    a contact across a seam is the one whose turn t, taken in
+    (-S/2, S/2] for S sectors, is positive (both views when t = S/2: the
+    one whose first partner has the smaller id), so the caller passes
+    the images of positive turns only and every contact is listed once.
+    Its history (i's side, in i's frame) is kept by (idI, idJ, turn).
+    When particles wrap into the sector (turned by w) turnHistories()
+    re-keys the pairs and turns the first partner's histories with it,
+    before the rebuild that carries them.
+
     Checkpoints hold checkpointState(): the pairs with a non-zero history
     only, in list order.  They are all that a rebuild carries; the other
     listed pairs depend on when the list was last built, which a restart
@@ -44,6 +58,8 @@ SourceFiles
 #include "particleSet.H"
 #include "cellLinkedList.H"
 
+#include <Eigen/Dense>
+
 namespace Foam
 {
 namespace slurry
@@ -51,12 +67,32 @@ namespace slurry
 namespace dem
 {
 
+//- The images appended to the positions of a pair list build (none:
+//  size 0): image g is particle source[g] turned by turn[g] sector angles
+struct pairImageSet
+{
+    const std::uint32_t* source = nullptr;
+    const int* turn = nullptr;
+    std::size_t size = 0;
+
+    //- Number of sectors round the axis
+    int sectors = 0;
+};
+
+
 /*---------------------------------------------------------------------------*\
                        Class pairContactList Declaration
 \*---------------------------------------------------------------------------*/
 
 class pairContactList
 {
+public:
+
+    typedef pairImageSet imageSet;
+
+
+private:
+
     // Private data
 
         //- Pairs and their histories, by particle id
@@ -78,6 +114,9 @@ class pairContactList
 
         //- Ids at the last build
         std::vector<std::int64_t> ids_;
+
+        //- Pairs carry a turn (rotational periodicity)
+        bool turns_;
 
         bool built_;
 
@@ -151,6 +190,15 @@ public:
         //- Whether the list has been built (the state follows it)
         bool built() const { return built_; }
 
+        //- Whether the pairs carry a turn (rotational periodicity)
+        bool turns() const { return turns_; }
+
+        //- Turn of each pair's second partner (turns() only)
+        const std::int64_t* turn() const
+        {
+            return state_.get<std::int64_t>("turn").begin();
+        }
+
         //- The set a checkpoint saves or loads: before the first build
         //  the state itself (a checkpoint is read into it, the first build
         //  carries its histories), afterwards the pairs of the state with
@@ -160,9 +208,15 @@ public:
 
     // Edit
 
+        //- Pairs carry a turn: a state field 'turn' (int64) of checkpoints
+        //  (before the first build)
+        void enableTurns();
+
         //- Find the pairs within the skin with the cells (cut-off at
         //  least 2 max(R) + skin, built here on x) and carry the history of
-        //  every listed pair of the state by particle id
+        //  every listed pair of the state by particle id (and turn).  x
+        //  and R hold n particles and then the images (of positive
+        //  turns), id the particles' ids
         void build
         (
             cellLinkedList& cells,
@@ -170,7 +224,22 @@ public:
             const double* R,
             const std::int64_t* id,
             std::size_t n,
-            double skin
+            double skin,
+            const imageSet& images = imageSet()
+        );
+
+        //- Particles wrapped into the sector, particle p (ids id[0, n))
+        //  turned by wrapped[p] sector angles: re-key every pair of the
+        //  state to its canonical form and turn the first partner's
+        //  histories with it.  turns[k + sectors - 1] is the turn by k
+        //  sector angles, |k| < sectors
+        void turnHistories
+        (
+            const std::int64_t* id,
+            std::size_t n,
+            const int* wrapped,
+            int sectors,
+            const std::vector<Eigen::Matrix3d>& turns
         );
 
         //- Forget the index pairs (the state is kept)
@@ -179,6 +248,15 @@ public:
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- A turn as its smallest equivalent, in (-S/2, S/2] for S sectors
+inline int canonicalTurn(int k, const int sectors)
+{
+    k %= sectors;
+    if (2*k > sectors) k -= sectors;
+    else if (2*k <= -sectors) k += sectors;
+    return k;
+}
 
 } // End namespace dem
 } // End namespace slurry

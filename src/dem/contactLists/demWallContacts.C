@@ -251,4 +251,22 @@ void Foam::slurry::dem::wallContactList::inherit
 }
 
 
+void Foam::slurry::dem::wallContactList::turn
+(
+    const std::size_t p,
+    const Eigen::Matrix3d& R
+)
+{
+    vec3* n = state_.get<vec3>("normal").begin();
+    vec3* S = state_.get<vec3>("tangentialOverlap").begin();
+    vec3* M = state_.get<vec3>("rollingTorque").begin();
+    for (std::size_t k = start_[p]; k < start_[p + 1]; ++k)
+    {
+        n[k] = R*n[k];
+        S[k] = R*S[k];
+        M[k] = R*M[k];
+    }
+}
+
+
 // ************************************************************************* //

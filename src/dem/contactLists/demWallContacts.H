@@ -34,6 +34,8 @@ SourceFiles
 
 #include "particleSet.H"
 
+#include <Eigen/Dense>
+
 namespace Foam
 {
 namespace slurry
@@ -137,6 +139,11 @@ public:
             const std::int64_t* id,
             std::size_t n
         );
+
+        //- Turn the stored contacts of particle p with it (a particle
+        //  wrapped into a rotationally periodic sector, whose walls the
+        //  turn maps onto themselves).  Requires indexed()
+        void turn(std::size_t p, const Eigen::Matrix3d& R);
 
         //- Give each record of particle p, records[0, nRecords) ordered
         //  by (wall, feature), the history of its predecessor among the

@@ -203,6 +203,20 @@ void Foam::slurry::sectorPeriodicity::images
 }
 
 
+void Foam::slurry::sectorPeriodicity::wholeRingLoad
+(
+    vec3& force,
+    vec3& torque
+) const
+{
+    const scalar fa = force[axis_], ta = torque[axis_];
+    force = vec3::Zero();
+    torque = vec3::Zero();
+    force[axis_] = sectors_*fa;
+    torque[axis_] = sectors_*ta;
+}
+
+
 void Foam::slurry::sectorPeriodicity::writeInfo(Ostream& os) const
 {
     os  << "rotational periodicity: sector of "

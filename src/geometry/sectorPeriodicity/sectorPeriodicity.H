@@ -128,6 +128,12 @@ public:
         //- Distance of x from the sector (0 inside)
         scalar distanceToSector(const vec3& x) const;
 
+        //- The load of the whole ring from that of the sector (about a
+        //  centre on the axis): the sum of the sector's turned copies
+        //  keeps the components along the axis, times the number of
+        //  sectors; the others cancel
+        void wholeRingLoad(vec3& force, vec3& torque) const;
+
 
     // Output
 

@@ -54,7 +54,7 @@ Foam::slurry::domainBox Foam::slurry::sphDemSolver::readDomain
     }
 
     const dictionary& d = input::subDict(dict, "domain");
-    input::checkEntries(d, {"min", "max", "periodic"});
+    input::checkEntries(d, {"min", "max", "periodic", "rotationalPeriodicity"});
     const vector lo = input::readVector(d, "min", "domain corner [m]");
     const vector hi = input::readVector(d, "max", "domain corner [m]");
 
@@ -94,6 +94,26 @@ Foam::slurry::domainBox Foam::slurry::sphDemSolver::readDomain
         periodic,
         int(dim)
     );
+}
+
+
+std::shared_ptr<const Foam::slurry::sectorPeriodicity>
+Foam::slurry::sphDemSolver::readSector(const dictionary& dict)
+{
+    const dictionary& d = input::subDict(dict, "domain");
+    if (!d.found("rotationalPeriodicity"))
+    {
+        return nullptr;
+    }
+    const dictionary* r = d.findDict("rotationalPeriodicity");
+    if (!r)
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'rotationalPeriodicity' in dictionary " << d.name()
+            << " must be a sub-dictionary {axis; angle; origin;}" << nl
+            << exit(FatalIOError);
+    }
+    return std::make_shared<const sectorPeriodicity>(*r);
 }
 
 
@@ -544,7 +564,7 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         )
     ),
     domain_(readDomain(properties_)),
-    context_{runTime_, domain_, vec3::Zero()},
+    context_{runTime_, domain_, vec3::Zero(), readSector(properties_)},
     sortInterval_(50),
     lastGoodInterval_(1),
     adjustTimeStep_
@@ -624,7 +644,14 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     }
     if (sphDemCoupling::present(runTime_))
     {
-        coupling_.reset(new sphDemCoupling(runTime_, domain_, sets_));
+        coupling_.reset
+        (
+            new sphDemCoupling(runTime_, domain_, sets_, context_.sector)
+        );
+        if (viscometer_)
+        {
+            viscometer_->setSolids(&coupling_->solids(), coupling_->depth());
+        }
     }
     for (label s = 0; s < nSets(); ++s)
     {

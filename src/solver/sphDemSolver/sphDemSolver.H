@@ -35,6 +35,11 @@ Usage
             min         (0 0 0);        // [m]
             max         (0.1 0.2 0.1);  // [m]
             periodic    (x z);          // periodic axes, may be ()
+            rotationalPeriodicity   // optional: a sector of the geometry
+            {                       // stands for the whole, for every
+                axis    (0 0 1);    // set (sectorPeriodicity.H; SPH,
+                angle   15;         // DEM and the coupling see images
+            }                       // across the seams)
         }
         gravity         (0 -9.81 0);    // [m/s^2]
         sortInterval    50;             // optional, default 50 (0: never)
@@ -67,6 +72,7 @@ SourceFiles
 #define slurry_sphDemSolver_H
 
 #include "particleModel.H"
+#include "sectorPeriodicity.H"
 #include "viscometerControl.H"
 #include "sphDemCoupling.H"
 #include "vtkParticleWriter.H"
@@ -158,6 +164,12 @@ class sphDemSolver
     // Private member functions
 
         static domainBox readDomain(const dictionary& dict);
+
+        //- The domain's rotational periodicity (null: none)
+        static std::shared_ptr<const sectorPeriodicity> readSector
+        (
+            const dictionary& dict
+        );
 
         void readSets();
 

@@ -116,6 +116,7 @@ Foam::slurry::viscometerControl::viscometerControl
     outerRadius_(0),
     length_(0),
     relaxationLength_(0),
+    solids_(nullptr),
     layerDepth_(1),
     rampTime_
     (
@@ -192,30 +193,6 @@ Foam::slurry::viscometerControl::viscometerControl
                 << nl << exit(FatalIOError);
         }
         torqueScale_ = length_;
-        // The solids (3D spheres) stand for a layer of the coupling's
-        // depth: their torque per metre is theirs over that depth
-        if (isFile(runTime.path()/runTime.constant()/"couplingProperties"))
-        {
-            const IOdictionary coupling
-            (
-                IOobject
-                (
-                    "couplingProperties",
-                    runTime.constant(),
-                    runTime,
-                    IOobject::MUST_READ,
-                    IOobject::NO_WRITE,
-                    false
-                )
-            );
-            if (coupling.found("depth"))
-            {
-                layerDepth_ = input::readPositive
-                (
-                    coupling, "depth", "thickness of the solids' layer [m]"
-                );
-            }
-        }
     }
     else if (scene_ == "slab3D")
     {
@@ -266,6 +243,17 @@ bool Foam::slurry::viscometerControl::present(const Time& runTime)
 }
 
 
+void Foam::slurry::viscometerControl::setSolids
+(
+    const particleSet* solids,
+    const scalar layerDepth
+)
+{
+    solids_ = solids;
+    layerDepth_ = layerDepth;
+}
+
+
 void Foam::slurry::viscometerControl::start
 (
     const scalar t,
@@ -304,10 +292,10 @@ void Foam::slurry::viscometerControl::update
         vec3 F = vec3::Zero(), T = vec3::Zero();
         if (models[m].loadOnWall(bobWall_, F, T))
         {
-            // (annulus2D: the solids, model 'dem', stand for a layer
+            // (annulus2D: the coupled solids stand for a layer
             // layerDepth_ thick)
             const scalar scale =
-                torqueScale_/(models[m].type() == "dem" ? layerDepth_ : 1);
+                torqueScale_/(sets[m] == solids_ ? layerDepth_ : 1);
             parts[m] = -scale*T.dot(axis);
             total += parts[m];
         }

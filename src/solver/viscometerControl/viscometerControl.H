@@ -128,8 +128,9 @@ private:
         //  the bottom gap under the bob (cupAndBob3D) when longer
         scalar relaxationLength_;
 
-        //- annulus2D: the thickness of the layer the solids (3D spheres)
-        //  stand for, the 'depth' of couplingProperties (1 without)
+        //- Coupled solids (null: none) and, in 2D, the thickness of the
+        //  layer they stand for (the coupling's depth; 1 in 3D)
+        const particleSet* solids_;
         scalar layerDepth_;
         std::vector<scalar> rpm_;
         scalar rampTime_;
@@ -185,6 +186,11 @@ public:
 
         //- True if the case has constant/viscometerProperties
         static bool present(const Time& runTime);
+
+        //- The coupling's solids and the depth of their layer (the
+        //  solver, which owns both, tells): the torque of the solids of a
+        //  2D layer that deep is theirs over the depth, per metre
+        void setSolids(const particleSet* solids, const scalar layerDepth);
 
         //- Begin the schedule on a fresh start (a restart restored it)
         void start(const scalar t, const bool freshStart);

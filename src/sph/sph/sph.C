@@ -70,9 +70,19 @@ void Foam::slurry::particleModels::sph::readSettings()
             "rotationalPeriodicity", "neighbourSkin"
         }
     );
-    if (const dictionary* r = d.findDict("rotationalPeriodicity"))
+    sector_ = context_.sector;
+    if (sector_ && d.found("rotationalPeriodicity"))
     {
-        sector_.reset(new sectorPeriodicity(*r));
+        FatalIOErrorInFunction(d)
+            << "Entry 'rotationalPeriodicity' in " << d.name()
+            << ": the domain of sphDemProperties has one already (give it"
+            << " once, there, so that every set shares it)" << nl
+            << exit(FatalIOError);
+    }
+    const dictionary* own = d.findDict("rotationalPeriodicity");
+    if (!sector_ && own)
+    {
+        sector_ = std::make_shared<const sectorPeriodicity>(*own);
     }
     else if (d.found("rotationalPeriodicity"))
     {
@@ -857,13 +867,13 @@ void Foam::slurry::particleModels::sph::start()
     }
     if (sector_)
     {
-        if (set_.found("fluidFraction"))
+        if (set_.found("fluidFraction") && sector_ != context_.sector)
         {
             FatalIOErrorInFunction(sphDict_)
                 << "Entry 'rotationalPeriodicity' in " << sphDict_.name()
-                << ": a sector with a coupling to solids is not supported"
-                << " yet (the solids have no rotational periodicity)"
-                << nl << exit(FatalIOError);
+                << ": the liquid is coupled to solids, which must share"
+                << " the sector: give it in the domain of sphDemProperties"
+                << " instead" << nl << exit(FatalIOError);
         }
         // Particles on or beyond a seam come into the sector
         vec3* x = set_.position();
@@ -1326,16 +1336,8 @@ bool Foam::slurry::particleModels::sph::loadOnWall
             torque = l.torquePressure + l.torqueViscous;
             if (sector_)
             {
-                // The whole wall: the sum of the sector's turned copies
-                // keeps the components along the axis, times the number
-                // of sectors (about a centre on the axis)
-                const int ax = sector_->axis();
-                const scalar S = sector_->sectors();
-                const scalar fa = force[ax], ta = torque[ax];
-                force = vec3::Zero();
-                torque = vec3::Zero();
-                force[ax] = S*fa;
-                torque[ax] = S*ta;
+                // (the whole wall)
+                sector_->wholeRingLoad(force, torque);
             }
             return true;
         }

@@ -168,7 +168,9 @@ Usage
         loadOnWall gives those of the whole wall (the components along
         the axis times the number of sectors, the others cancel).  In 3D the domain
         is a box round the sector and the images (to 2h beyond the
-        seams, plus the dummies' depth); not with a coupling yet.
+        seams, plus the dummies' depth).  Given in the domain of
+        sphDemProperties, every set shares the sector (the DEM solids and
+        the coupling too, which needs it there); here, the liquid alone.
     (4) Skin of the Verlet neighbour list over h, default 0.3: the list
         holds the pairs within (2 + neighbourSkin) h and is built again
         once a particle (fluid or dummy) has moved neighbourSkin h/2; 0
@@ -332,7 +334,9 @@ private:
     // arrays above hold the dummies (wx0_.size() of them) then their
     // images
 
-        std::unique_ptr<sectorPeriodicity> sector_;
+        //- The domain's (sphDemProperties) or, without one, this
+        //  dictionary's (an SPH set alone)
+        std::shared_ptr<const sectorPeriodicity> sector_;
 
         //- Source (fluid index, then dummy index) and turn of each image
         std::vector<std::uint32_t> imageSource_;

@@ -79,10 +79,12 @@ Foam::slurry::viscometer::gapPacking Foam::slurry::viscometer::packGap
     const double Ro,
     const double d,
     const double phi,
-    const double depth
+    const double depth,
+    const int sectors
 )
 {
     gapPacking none;
+    const long S = std::max(1, sectors);
     const double R = 0.5*d;
     const double w = (Ro - Ri) - d;
     if (!(w >= 0) || !(phi > 0) || !(d > 0))
@@ -108,8 +110,8 @@ Foam::slurry::viscometer::gapPacking Foam::slurry::viscometer::packGap
     {
         for (int nz = 1; nz <= layersMax; ++nz)
         {
-            const long N = std::lround(target/(double(nr)*nz));
-            if (N < 3)
+            const long N = S*std::lround(target/(double(nr)*nz*S));
+            if (N < 3 || N < S)
             {
                 continue;
             }

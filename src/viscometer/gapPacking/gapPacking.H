@@ -81,14 +81,18 @@ double closestCentres(const gapPacking& p, double depth);
 
 //- The packing of spheres of diameter d at volume fraction phi in the
 //  gap Ri < r < Ro (depth 0: annulus2D; depth > 0: a slab that deep,
-//  periodic along the axis).  Check p.closest >= 1.02 d for a fit.
+//  periodic along the axis).  Check p.closest >= 1.02 d for a fit.  With
+//  sectors > 1 the count per ring is a multiple of it, so that a sector
+//  of 360/sectors degrees holds perRing/sectors of every ring and the
+//  packing repeats round the axis.
 gapPacking packGap
 (
     double Ri,
     double Ro,
     double d,
     double phi,
-    double depth
+    double depth,
+    int sectors = 1
 );
 
 //- Smallest centre distance of a fitting packing, over d

@@ -166,4 +166,26 @@ TEST(gapPacking, closestCountsThePeriodicSeam)
 }
 
 
+// A sector of 360/S degrees (sector3D): every ring's count a multiple of
+// S, so the sector's share repeats round the axis; the fraction still
+// within 1 % and the packing still fits
+TEST(gapPacking, repeatsRoundTheAxisInSectors)
+{
+    for (const int S : {24, 12})
+    {
+        for (const double c : {0.3, 0.65})
+        {
+            SCOPED_TRACE("S " + std::to_string(S) + ", c " + std::to_string(c));
+            const double phi = volumeFraction(c);
+            const gapPacking p = packGap(Ri, Ro, d, phi, 6*d, S);
+            ASSERT_GT(p.count(), 0);
+            EXPECT_EQ(p.perRing % S, 0);
+            EXPECT_LT(std::abs(p.volumeFraction/phi - 1), 0.01);
+            EXPECT_GE(p.closest, packingClearance*d);
+            EXPECT_NEAR(p.closest, closestPair(centres(p, 6*d), 6*d), 1e-9*d);
+        }
+    }
+}
+
+
 // ************************************************************************* //

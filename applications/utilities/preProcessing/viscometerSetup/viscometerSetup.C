@@ -22,7 +22,8 @@ Description
         fixed;
       - fill {gap}: the annulus of liquid for system/fillDict;
       - gravity, immersedLength, bottomGap (cupAndBob3D);
-      - with solids (solidsMassFraction > 0, annulus2D and slab3D):
+      - with solids (solidsMassFraction > 0, annulus2D, slab3D and
+        sector3D):
         demWalls {bob cup} (material wallMaterial), fillSolids {gap}:
         rings (and in slab3D layers) of spheres whose volume fraction
         gives the mass fraction with the liquid's density
@@ -35,10 +36,11 @@ Description
         a sphere of the layer counts for the area of its disc and the 2D
         fluid fraction is the discs' area fraction; slab3D: empty) and
         solidsMassFraction (for rheologyProperties).
-        The solids would need DEM periodicity round the axis in sector3D
-        and in cupAndBob3D's sector, which DEM does not have, and the
-        whole cup's fill (gap and bottom) is not written: those scenes
-        take no solids.
+        sector3D: the sector's share of the packing (perRing a multiple
+        of the number of sectors), the box round the sector wide enough
+        for the images of the coupling's search (2 h_c + d beyond the
+        seams).  The whole cup's fill (gap and bottom) is not written:
+        cupAndBob3D takes no solids.
     The case dictionaries use it as
     \verbatim
         #include "viscometerGeometry"         // in constant/
@@ -54,9 +56,10 @@ Description
     h <= 2.5 dx; with solids at least two coupling supports, 4 hByD d
     with hByD of couplingProperties' fluidFraction, default 3, as the
     coupling's search needs) and sector3D (the slab cut to a sector 0 <= theta <
-    sectorAngle, rotationally periodic: sphOptions holds the
-    rotationalPeriodicity entry for sphProperties, included there as
-    '$:viscometer.sphOptions;'; by default the narrowest sector with
+    sectorAngle, rotationally periodic: the domain holds the
+    rotationalPeriodicity entry that the liquid, the solids and the
+    coupling share (sphOptions, included in sphProperties as
+    '$:viscometer.sphOptions;', is empty); by default the narrowest sector with
     360/angle a divisor of 360 whose arc at the bob spans three gaps) and
     cupAndBob3D (the whole cup: the liquid from the cup's bottom at z =
     -bottomGap to a free surface at z = length, the bob closed at its end
@@ -200,9 +203,11 @@ int main(int argc, char *argv[])
     // The geometry of the description
     scalar Ri = 0, Ro = 0, dx = 0, margin = 0, half = 0, V = 0, maxRpm = 0;
     scalar depth = 0, angle = 360;
+    label S = 1;            // sectors round the axis
     scalar xMin = 0, xMax = 0, yMin = 0, yMax = 0, zMin = 0, zMax = 0;
     scalar fillLength = 0, fillBottom = 0;   // cupAndBob3D: liquid column
     scalar minSlab = 0;     // slab3D with solids: two coupling supports
+    scalar solidsReach = 0; // with solids: the coupling's support and a diameter
     const scalar g = 9.81;
     scalar vRim = 0;
     label resolution = 0;
@@ -218,7 +223,8 @@ int main(int argc, char *argv[])
             maxRpm = max(maxRpm, v);
         }
         dx = (Ro - Ri)/resolution;
-        margin = 8*dx;
+        // (a sector's box holds the images of the coupling's search too)
+        margin = max(8*dx, sector ? solidsReach : 0.0);
         half = Ro + margin;
         V = maxRpm*constant::mathematical::twoPi/60*Ri;
         vRim = V;
@@ -256,9 +262,10 @@ int main(int argc, char *argv[])
         // sector of a divisor of 360 whose arc at the bob spans three gaps
         // (the flow does not vary round the axis, the seams are periodic)
         angle = 360;
+        S = 1;
         if (sector)
         {
-            label S = 2;
+            S = 2;
             for (label k = 2; k <= 360; ++k)
             {
                 if (360 % k == 0 && 2*pi*Ri/k >= 3*(Ro - Ri))
@@ -273,6 +280,7 @@ int main(int argc, char *argv[])
                 (
                     dict, "sectorAngle", SMALL, 180, "sector angle [deg]"
                 );
+                S = label(std::round(360/angle));
             }
         }
 
@@ -344,8 +352,15 @@ int main(int argc, char *argv[])
         os  << ";" << nl << "        max         ";
         writeVector(os, xMax, yMax, cup ? zMax : depth);
         os  << ";" << nl
-            << "        periodic    (" << (slab ? "z" : "") << ");" << nl
-            << "    }" << nl
+            << "        periodic    (" << (slab ? "z" : "") << ");" << nl;
+        if (sector)
+        {
+            // (the domain's: the liquid, the solids and the coupling
+            // share it)
+            os  << "        rotationalPeriodicity { axis (0 0 1); angle "
+                << angle << "; }" << nl;
+        }
+        os  << "    }" << nl
             << "    particleSpacing " << dx << ";    // gap / " << resolution
             << nl
             << "    referenceVelocity " << V << ";   // ";
@@ -359,13 +374,7 @@ int main(int argc, char *argv[])
             os  << "bob rim speed at " << maxRpm << " rpm" << nl;
         }
         os  << "    solidsMassFraction " << c << ";" << nl
-            << "    sphOptions" << nl << "    {" << nl;
-        if (sector)
-        {
-            os  << "        rotationalPeriodicity { axis (0 0 1); angle "
-                << angle << "; }" << nl;
-        }
-        os  << "    }" << nl;
+            << "    sphOptions" << nl << "    {" << nl << "    }" << nl;
         if (cup)
         {
             os  << "    gravity         (0 0 " << -g << ");" << nl
@@ -447,9 +456,9 @@ int main(int argc, char *argv[])
             const vm::gapPacking& p = solids->packing;
             const scalar dr = p.rings > 1 ? p.ringSpacing() : p.lastRing - Ri;
             os  << "    solidsVolumeFraction " << p.volumeFraction << ";   // "
-                << p.count() << " spheres of " << solids->d << " m, "
-                << p.rings << " rings x " << p.perRing << " x " << p.layers
-                << " layers" << nl
+                << p.count()/S << " spheres of " << solids->d << " m, "
+                << p.rings << " rings x " << p.perRing/S << " x " << p.layers
+                << " layers" << (sector ? " in the sector" : "") << nl
                 << "    demWalls" << nl << "    {" << nl;
             writeCylinder(os, bobWall, Ri, "outside", bobWall, wallMaterial);
             writeCylinder(os, "cup", Ro, "inside", word::null, wallMaterial);
@@ -462,7 +471,11 @@ int main(int argc, char *argv[])
                 << "            outerRadius " << p.lastRing + 0.5*dr << ";" << nl
                 << "            spacing     " << solids->d << ";" << nl
                 << "            rings       " << p.rings << ";" << nl
-                << "            perRing     " << p.perRing << ";" << nl;
+                << "            perRing     " << p.perRing/S << ";" << nl;
+            if (sector)
+            {
+                os  << "            angle       " << angle << ";" << nl;
+            }
             if (slab)
             {
                 os  << "            zMin        0;" << nl
@@ -479,20 +492,14 @@ int main(int argc, char *argv[])
     solidsFill solids;
     if (c > 0)
     {
-        if (sector || cup)
+        if (cup)
         {
             FatalIOErrorInFunction(dict)
                 << "Entry 'solidsMassFraction' in dictionary " << dict.name()
-                << ": solids are filled in the annulus2D and slab3D scenes"
-                << " only, not in " << scene << " ("
-                << (
-                       sector
-                     ? "a sector needs the DEM solids periodic round the"
-                       " axis, which they are not"
-                     : "the solids' fill of the whole cup, gap and bottom,"
-                       " is not written yet"
-                   )
-                << ")" << nl << exit(FatalIOError);
+                << ": solids are filled in the annulus2D, slab3D and"
+                << " sector3D scenes, not in " << scene << " (the solids'"
+                << " fill of the whole cup, gap and bottom, is not written"
+                << " yet)" << nl << exit(FatalIOError);
         }
         // The densities of the other dictionaries (which can include the
         // geometry now)
@@ -527,7 +534,8 @@ int main(int argc, char *argv[])
         const scalar d = 2*R;
 
         // slab3D: the coupling's search needs two supports (2 h_c each)
-        // in the periodic length
+        // in the periodic length; sector3D: its images to a support
+        // beyond the seams in the box
         if (slab)
         {
             scalar hc = 3*d;
@@ -555,6 +563,7 @@ int main(int argc, char *argv[])
                 }
             }
             minSlab = 4*hc*(1 + 1e-9);
+            solidsReach = 2*hc + d;
         }
 
         spec = vm::readViscometerSpec(dict, d);
@@ -577,7 +586,10 @@ int main(int argc, char *argv[])
                 << "The solids (diameter " << d << " m) do not fit in the"
                 << " gap of " << Ro - Ri << " m" << nl << exit(FatalIOError);
         }
-        solids.packing = vm::packGap(Ri, Ro, d, phi, slab ? depth : 0);
+        solids.packing = vm::packGap
+        (
+            Ri, Ro, d, phi, slab ? depth : 0, sector ? int(S) : 1
+        );
         const vm::gapPacking& p = solids.packing;
         if (p.count() == 0 || p.closest < vm::packingClearance*d)
         {
@@ -593,10 +605,11 @@ int main(int argc, char *argv[])
         write(&solids);
         Info<< "Solids: mass fraction " << c << " with densities " << rhoS
             << " and " << rhoL << " kg/m^3: volume fraction " << phi
-            << " (target " << std::round(p.count()*phi/p.volumeFraction)
-            << " spheres of " << d << " m); " << p.count() << " spheres in "
-            << p.rings << " rings (" << p.perRing << " per ring, "
+            << " (target " << std::round(p.count()*phi/p.volumeFraction/S)
+            << " spheres of " << d << " m); " << p.count()/S << " spheres in "
+            << p.rings << " rings (" << p.perRing/S << " per ring, "
             << p.layers << (p.layers == 1 ? " layer" : " layers")
+            << (sector ? ", in the sector" : "")
             << "), volume fraction " << p.volumeFraction
             << ", closest centres " << p.closest/d << " d" << nl;
     }

@@ -9,6 +9,7 @@
 #include "Time.H"
 #include "OSspecific.H"
 #include "FlatOutput.H"
+#include "mathematicalConstants.H"
 
 #include <algorithm>
 #include <sstream>
@@ -636,7 +637,24 @@ void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
         }
     }
 
-    pairs_.build(*cells_, x, R, id, n, skin_);
+    const double* Rall = R;
+    const vec3* xAll = x;
+    if (images_)
+    {
+        // The images within the search's reach of the sector
+        images_->choose(x, R, n, 2*Rmax_ + skin_);
+        images_->place
+        (
+            x, set_.velocity(), set_.get<vec3>("angularVelocity").begin()
+        );
+        xAll = images_->x();
+        Rall = images_->R();
+        pairs_.build(*cells_, xAll, Rall, id, n, skin_, images_->imageSet());
+    }
+    else
+    {
+        pairs_.build(*cells_, x, R, id, n, skin_);
+    }
     if (reindexed || !wallContacts_.indexed())
     {
         wallContacts_.index(id, n, walls_.size());
@@ -647,7 +665,9 @@ void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
     maxDisplacement_ = 0;
     poseBuild_ = pose_;
 
-    mass_.resize(n);
+    // (the masses of the images too, for the pair sweep)
+    const std::size_t nImages = images_ ? images_->size() : 0;
+    mass_.resize(n + nImages);
     invMass_.resize(n);
     invInertia_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -657,6 +677,10 @@ void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
         mass_[i] = m;
         invMass_[i] = 1/m;
         invInertia_[i] = 1/(0.4*m*R[i]*R[i]);
+    }
+    for (std::size_t g = 0; g < nImages; ++g)
+    {
+        mass_[n + g] = mass_[images_->source(g)];
     }
 
     const std::size_t np = pairs_.size();
@@ -670,11 +694,12 @@ void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
     {
         const std::uint32_t i = I[k];
         const std::uint32_t j = J[k];
+        const std::uint32_t js = j < n ? j : images_->source(j - n);
         pairStatic_[k].coeffs =
-            std::uint32_t(std::size_t(mat[i])*nMat + std::size_t(mat[j]));
-        vec3 d = x[i] - x[j];
+            std::uint32_t(std::size_t(mat[i])*nMat + std::size_t(mat[js]));
+        vec3 d = xAll[i] - xAll[j];
         image_.fold(d);
-        const double Rsum = R[i] + R[j];
+        const double Rsum = Rall[i] + Rall[j];
         const double gap = d.norm() - Rsum;
         float g = float(gap);
         if (double(g) > gap)
@@ -827,10 +852,19 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
     // Fluid forces of a coupling, held over the step (absent: none)
     const fluidLoad fl = fluidLoads();
 
+    // Rotational periodicity: the particles that drift through a seam
+    const sectorPeriodicity* sector = sector_.get();
+    if (sector)
+    {
+        wrapped_.assign(n, 0);
+    }
+    int* wrapped = wrapped_.data();
+    bool anyWrapped = false;
+
     // First half kick and drift; the force sums start again from gravity
     // and the fluid forces
     double maxDisp2 = 0;
-    #pragma omp parallel for schedule(static) reduction(max:maxDisp2) if(n >= parallelThreshold)
+    #pragma omp parallel for schedule(static) reduction(max:maxDisp2) reduction(||:anyWrapped) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         v[i] += (hh*im[i])*F[i];
@@ -864,6 +898,16 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
             sum[i].F += fl.held[i];
         }
         x[i] += h*v[i];
+        if (sector)
+        {
+            const int k = sector->wrap(x[i]);
+            if (k != 0)
+            {
+                wrapped[i] = k;
+                turnParticle(i, k);
+                anyWrapped = true;
+            }
+        }
         vec3 d = x[i] - xb[i];
         if (periodic)
         {
@@ -887,6 +931,12 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
     const double dMax = std::sqrt(maxDisp2);
     maxDisplacement_ = max(maxDisplacement_, dMax);
     bool rebuildNow = 2*dMax > skin_;
+    if (anyWrapped)
+    {
+        // (the images and the pairs across the seams change)
+        turnHistories();
+        rebuildNow = true;
+    }
     for (label wi = 0; wi < label(walls_.size()); ++wi)
     {
         double dWall = 0;
@@ -1037,6 +1087,7 @@ Foam::slurry::particleModels::dem::dem
      || context.domain.periodic(2)
     ),
     image_(context.domain),
+    sector_(context.sector),
     subSteps_(0),
     skinInput_(-1),
     reorderInterval_(0),
@@ -1087,6 +1138,11 @@ Foam::slurry::particleModels::dem::dem
 
     readSettings();
     makeWalls();
+    if (sector_)
+    {
+        pairs_.enableTurns();
+        images_.reset(new demLib::rotationalImages(*sector_));
+    }
 
     pose_.resize(walls_.size());
     for (wallMotion::pose& p : pose_)
@@ -1111,6 +1167,10 @@ void Foam::slurry::particleModels::dem::start()
 {
     time_ = context_.runTime.value();
     initialiseParticles();
+    if (sector_)
+    {
+        wrapIntoSector();
+    }
     estimateTimeStep();
     placeWalls(time_);
 
@@ -1203,6 +1263,11 @@ void Foam::slurry::particleModels::dem::evolve
         startVelocity_.assign(set_.velocity(), set_.velocity() + np);
     }
 
+    if (sector_)
+    {
+        stepTurn_.assign(np, 0);
+    }
+
     label n = subSteps_;
     if (n <= 0)
     {
@@ -1242,6 +1307,10 @@ void Foam::slurry::particleModels::dem::evolve
         const scalar t1 = (s == n - 1) ? t + dt : t + (s + 1)*h;
         step(t1, h);
     }
+    if (sector_)
+    {
+        turnDragToStepStart();
+    }
 
     if (context_.runTime.timeIndex() % loadInterval_ == 0)
     {
@@ -1264,12 +1333,20 @@ double Foam::slurry::particleModels::dem::deepestContact
 
     double worst = 0;
     std::size_t kw = 0;
+    // (with rotational periodicity, second partners may be images)
+    const vec3* xAll = images_ ? images_->x() : x;
+    const double* Rall = images_ ? images_->R() : R;
+    const std::size_t n = set_.size();
+    const auto source = [&](const std::uint32_t j)
+    {
+        return j < n ? j : images_->source(j - n);
+    };
     for (std::size_t k = 0; k < pairs_.size(); ++k)
     {
         const std::uint32_t i = pairs_.first()[k];
         const std::uint32_t j = pairs_.second()[k];
-        const double d = box.separation(x[i], x[j]).norm();
-        const double ratio = (R[i] + R[j] - d)/min(R[i], R[j]);
+        const double d = box.separation(xAll[i], xAll[j]).norm();
+        const double ratio = (Rall[i] + Rall[j] - d)/min(Rall[i], Rall[j]);
         if (ratio > worst)
         {
             worst = ratio;
@@ -1281,8 +1358,9 @@ double Foam::slurry::particleModels::dem::deepestContact
         const std::uint32_t i = pairs_.first()[kw];
         const std::uint32_t j = pairs_.second()[kw];
         os  << "particles " << id[i] << " at " << str(x[i]) << " and "
-            << id[j] << " at " << str(x[j]) << " overlap by " << worst
-            << " of the smaller radius";
+            << id[source(j)] << " at " << str(x[source(j)])
+            << (j < n ? "" : " (its image across the seam)")
+            << " overlap by " << worst << " of the smaller radius";
     }
 
     double worstWall = 0;
@@ -1409,8 +1487,15 @@ void Foam::slurry::particleModels::dem::writeInfo(Ostream& os) const
         << (skinInput_ > 0 ? "" : " (default 0.1 largest diameter)")
         << ", cells " << cellSize_ << " m; " << pairs_.size()
         << " pairs listed, " << pairs_.nCarried()
-        << " contact histories carried at the start" << nl
-        << "    memory order        ";
+        << " contact histories carried at the start" << nl;
+    if (images_)
+    {
+        os  << "    rotational periodicity  sector of "
+            << sector_->angle()*180/constant::mathematical::pi << " deg ("
+            << sector_->sectors() << " round the axis), "
+            << images_->size() << " images across the seams" << nl;
+    }
+    os  << "    memory order        ";
     if (reorderSelf_)
     {
         const std::uint64_t k = std::uint64_t(reorderInterval_);
@@ -1479,6 +1564,11 @@ bool Foam::slurry::particleModels::dem::loadOnWall
             const double s = stepSamples_ > 0 ? 1.0/stepSamples_ : 0;
             force = w < stepLoad_.size() ? vec3(s*stepLoad_[w].force) : vec3::Zero();
             torque = w < stepLoad_.size() ? vec3(s*stepLoad_[w].torque) : vec3::Zero();
+            if (sector_)
+            {
+                // (the whole wall)
+                sector_->wholeRingLoad(force, torque);
+            }
             return true;
         }
     }

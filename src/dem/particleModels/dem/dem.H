@@ -110,6 +110,27 @@ Description
     (above about 60 wt% of quartz in water), where an 80 wt% slurry in a
     viscous liquid blew up in 50 steps.
 
+    Rotational periodicity (the domain's rotationalPeriodicity in
+    sphDemProperties, a sector of S about an axis standing for the whole):
+    the particles live in the sector; one that drifts through a seam comes
+    back through the other, turned by a sector angle, with its velocity,
+    angular velocity and contact histories (pair and wall) turned with it,
+    and the lists are built again.  The pair search and sweep see the
+    images of the particles near the seams (rotationalImages: positions,
+    velocities and angular velocities turned); a pair of a particle and
+    an image gives the particle its force and the image's source the
+    reaction turned back.  Contacts across a seam are kept by (id, id,
+    turn), so their histories survive the rebuilds as any other.  The
+    forces are always stored per pair and gathered (the one-thread
+    scatter would not turn the reactions): runs stay independent of the
+    thread count and restarts bit-identical.  The walls must map onto
+    themselves under the turn (cylinders about the axis, planes normal
+    to it); loadOnWall gives the whole wall's load (the components along
+    the axis times S), the wall loads written are the sector's.
+    Coupled, the fluid forces held over the solver step turn with a
+    wrapped particle, and its mean fluid force of the step goes back to
+    the coupling in the frame of the step's start.
+
     Failure detection: an overlap beyond maxOverlap times the radius
     (smaller radius of a pair) stops the run (the solver then writes the
     last good state).
@@ -213,6 +234,7 @@ SourceFiles
 #include "demWall.H"
 #include "demPairContacts.H"
 #include "demWallContacts.H"
+#include "rotationalImages.H"
 #include "cellLinkedList.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
@@ -360,6 +382,11 @@ private:
         bool periodic_;
         periodicImage image_;
 
+        //- Rotational periodicity of the domain (null: none) and the
+        //  images across its seams
+        std::shared_ptr<const sectorPeriodicity> sector_;
+        std::unique_ptr<demLib::rotationalImages> images_;
+
         //- DEM steps per solver step (0: auto)
         label subSteps_;
 
@@ -426,6 +453,12 @@ private:
         std::vector<double> mass_;
         std::vector<double> invMass_;
         std::vector<double> invInertia_;
+
+        //- Rotational periodicity: the turn of each particle wrapped into
+        //  the sector in this DEM step, and its turns since the solver
+        //  step's start (the coupling's frame of the step)
+        std::vector<int> wrapped_;
+        std::vector<int> stepTurn_;
 
         //- Of the solver step (coupled): mass ratio of solids to liquid
         //  round each particle, and its velocity at the step's start
@@ -514,6 +547,23 @@ private:
         //- Rebuild the pair list, the wall candidates and the per-particle
         //  constants; reindexed: the set was reordered or reloaded
         void rebuild(const bool reindexed);
+
+        //- Rotational periodicity (demSector.C): bring every particle into
+        //  the sector, its vectors turned with it (the start)
+        void wrapIntoSector();
+
+        //- A particle wrapped by k sector angles in a drift: its vectors,
+        //  and the coupling's on it, turned with it
+        void turnParticle(const std::size_t i, const int k);
+
+        //- After a drift in which particles wrapped: their contact
+        //  histories re-keyed and turned
+        void turnHistories();
+
+        //- At the solver step's end: the mean fluid force of the step
+        //  back into the frame of the step's start (the coupling spreads
+        //  it round the positions of then)
+        void turnDragToStepStart();
 
         void buildWallCandidates();
 

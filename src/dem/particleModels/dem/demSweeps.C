@@ -56,13 +56,23 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
     const double* R = set_.get<double>("radius").begin();
     const double* m = mass_.data();
     bodyLoad* sum = sums_.data();
+    if (images_)
+    {
+        // The particles followed by their images across the seams
+        images_->place(x, v, w);
+        x = images_->x();
+        v = images_->v();
+        w = images_->w();
+        R = images_->R();
+    }
 
     const demLib::contactLaw law = table_.law();
     const demLib::pairConstants* consts = constants_.data();
     const periodicImage& image = image_;
     const bool periodic = periodic_;
     const int nt = nThreads();
-    const bool scatter = (nt == 1);
+    // (images: their reactions are turned back when gathered)
+    const bool scatter = (nt == 1) && !images_;
     typedef demLib::lanes::widest pack;
     constexpr int width = pack::size;
 
@@ -248,7 +258,8 @@ void Foam::slurry::particleModels::dem::particleSweep
     const bool withWalls = !walls_.empty();
     const bool inheriting = wallContacts_.indexed();
     const int nt = nThreads();
-    const bool gather = (nt > 1);
+    const bool gather = (nt > 1) || bool(images_);
+    const std::size_t nImages = images_ ? images_->size() : 0;
 
     wallBuffers_.resize(nt);
 
@@ -294,6 +305,40 @@ void Foam::slurry::particleModels::dem::particleSweep
                 {
                     Fp += PF[k];
                     Tp += PTI[k];
+                }
+
+                // Then the reactions on p's images, turned back to p
+                if (nImages)
+                {
+                    for
+                    (
+                        std::size_t g = images_->begin(p);
+                        g < images_->end(p);
+                        ++g
+                    )
+                    {
+                        const std::size_t gi = n + g;
+                        if (pairs_.secondBegin(gi) == pairs_.secondEnd(gi))
+                        {
+                            continue;
+                        }
+                        const Eigen::Matrix3d& back =
+                            images_->turn(-images_->turnOf(g));
+                        vec3 Fg = vec3::Zero(), Tg = vec3::Zero();
+                        for
+                        (
+                            std::size_t q = pairs_.secondBegin(gi);
+                            q < pairs_.secondEnd(gi);
+                            ++q
+                        )
+                        {
+                            const std::size_t k = pairs_.secondPair(q);
+                            Fg -= PF[k];
+                            Tg += PTJ[k];
+                        }
+                        Fp += back*Fg;
+                        Tp += back*Tg;
+                    }
                 }
             }
 

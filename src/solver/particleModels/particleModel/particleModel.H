@@ -43,6 +43,7 @@ SourceFiles
 #include "label.H"
 
 #include <map>
+#include <memory>
 
 namespace Foam
 {
@@ -52,12 +53,18 @@ class Time;
 namespace slurry
 {
 
+class sectorPeriodicity;
+
 //- What every model may see of the solver
 struct solverContext
 {
     const Time& runTime;
     const domainBox& domain;
     vec3 gravity;
+
+    //- Rotational periodicity of the domain that every set shares (the
+    //  domain's 'rotationalPeriodicity' entry; null: none)
+    std::shared_ptr<const sectorPeriodicity> sector;
 };
 
 

@@ -1,0 +1,107 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    Rotational periodicity of the DEM model: particles wrapped into the
+    sector through a seam, their vectors and contact histories turned
+    with them (see dem.H).
+
+\*---------------------------------------------------------------------------*/
+
+#include "dem.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::slurry::particleModels::dem::wrapIntoSector()
+{
+    const std::size_t n = set_.size();
+    vec3* x = set_.position();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const int k = sector_->wrap(x[i]);
+        if (k != 0)
+        {
+            turnParticle(i, k);
+        }
+    }
+}
+
+
+void Foam::slurry::particleModels::dem::turnParticle
+(
+    const std::size_t i,
+    const int k
+)
+{
+    const Eigen::Matrix3d& T = images_->turn(k);
+    vec3* v = set_.velocity();
+    vec3* w = set_.get<vec3>("angularVelocity").begin();
+    v[i] = T*v[i];
+    w[i] = T*w[i];
+
+    // The coupling's vectors, held over the solver step
+    for
+    (
+        const char* f
+      : {"fluidForce", "fluidVelocity", "dragForce", "fluidForceLast"}
+    )
+    {
+        if (set_.found(f))
+        {
+            vec3& u = set_.get<vec3>(f).begin()[i];
+            u = T*u;
+        }
+    }
+    if (i < startVelocity_.size())
+    {
+        startVelocity_[i] = T*startVelocity_[i];
+    }
+    if (i < stepTurn_.size())
+    {
+        stepTurn_[i] = demLib::canonicalTurn
+        (
+            stepTurn_[i] + k, int(sector_->sectors())
+        );
+    }
+}
+
+
+void Foam::slurry::particleModels::dem::turnHistories()
+{
+    const std::size_t n = set_.size();
+    pairs_.turnHistories
+    (
+        set_.id(), n, wrapped_.data(), int(sector_->sectors()),
+        images_->turns()
+    );
+    if (wallContacts_.indexed())
+    {
+        for (std::size_t p = 0; p < n; ++p)
+        {
+            if (wrapped_[p] != 0)
+            {
+                wallContacts_.turn(p, images_->turn(wrapped_[p]));
+            }
+        }
+    }
+}
+
+
+void Foam::slurry::particleModels::dem::turnDragToStepStart()
+{
+    if (!set_.found("dragForce"))
+    {
+        return;
+    }
+    vec3* J = set_.get<vec3>("dragForce").begin();
+    for (std::size_t i = 0; i < stepTurn_.size(); ++i)
+    {
+        if (stepTurn_[i] != 0)
+        {
+            J[i] = images_->turn(-stepTurn_[i])*J[i];
+        }
+    }
+}
+
+
+// ************************************************************************* //
