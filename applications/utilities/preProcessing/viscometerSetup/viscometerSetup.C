@@ -22,8 +22,7 @@ Description
         fixed;
       - fill {gap}: the annulus of liquid for system/fillDict;
       - gravity, immersedLength, bottomGap (cupAndBob3D);
-      - with solids (solidsMassFraction > 0, annulus2D, slab3D and
-        sector3D):
+      - with solids (solidsMassFraction > 0, every scene):
         demWalls {bob cup} (material wallMaterial), fillSolids {gap}:
         rings (and in slab3D layers) of spheres whose volume fraction
         gives the mass fraction with the liquid's density
@@ -39,8 +38,12 @@ Description
         sector3D: the sector's share of the packing (perRing a multiple
         of the number of sectors), the box round the sector wide enough
         for the images of the coupling's search (2 h_c + d beyond the
-        seams).  The whole cup's fill (gap and bottom) is not written:
-        cupAndBob3D takes no solids.
+        seams).  cupAndBob3D: the gap's packing from the bob's end to the
+        free surface, and under the bob viscometer::bottomPacking's rings
+        and layers (the core near the axis, where a ring's spheres would
+        not clear each other or their images, left to the liquid); the
+        DEM walls closed as the liquid's, the bob at its end and the cup
+        at its bottom.
     The case dictionaries use it as
     \verbatim
         #include "viscometerGeometry"         // in constant/
@@ -106,6 +109,7 @@ Usage
 #include "inputChecks.H"
 #include "viscometerSpec.H"
 #include "gapPacking.H"
+#include "bottomPacking.H"
 
 using namespace Foam;
 
@@ -331,6 +335,9 @@ int main(int argc, char *argv[])
     {
         scalar d = 0;
         vm::gapPacking packing;
+
+        //- cupAndBob3D: under the bob
+        vm::bottomPacking bottom;
     };
 
     auto write = [&](const solidsFill* solids)
@@ -458,10 +465,21 @@ int main(int argc, char *argv[])
             os  << "    solidsVolumeFraction " << p.volumeFraction << ";   // "
                 << p.count()/S << " spheres of " << solids->d << " m, "
                 << p.rings << " rings x " << p.perRing/S << " x " << p.layers
-                << " layers" << (sector ? " in the sector" : "") << nl
+                << " layers" << (sector ? " in the sector" : "")
+                << (cup ? " in the gap" : "") << nl
                 << "    demWalls" << nl << "    {" << nl;
-            writeCylinder(os, bobWall, Ri, "outside", bobWall, wallMaterial);
-            writeCylinder(os, "cup", Ro, "inside", word::null, wallMaterial);
+            // (cupAndBob3D: the bob closed at its end, the cup at its
+            // bottom, as the liquid's walls)
+            const scalar top = cup ? zMax + 1 : 0;
+            writeCylinder
+            (
+                os, bobWall, Ri, "outside", bobWall, wallMaterial, 0.0, top
+            );
+            writeCylinder
+            (
+                os, "cup", Ro, "inside", word::null, wallMaterial,
+                cup ? -fillBottom : 0.0, top
+            );
             os  << "    }" << nl
                 << "    fillSolids" << nl << "    {" << nl
                 << "        gap" << nl << "        {" << nl
@@ -476,13 +494,37 @@ int main(int argc, char *argv[])
             {
                 os  << "            angle       " << angle << ";" << nl;
             }
-            if (slab)
+            if (slab || cup)
             {
                 os  << "            zMin        0;" << nl
-                    << "            zMax        " << depth << ";" << nl
+                    << "            zMax        " << (cup ? fillLength : depth)
+                    << ";" << nl
                     << "            layers      " << p.layers << ";" << nl;
             }
-            os  << "        }" << nl << "    }" << nl;
+            os  << "        }" << nl;
+            if (cup)
+            {
+                const vm::bottomPacking& b = solids->bottom;
+                const scalar dr = b.spacing;
+                const scalar dz =
+                    b.layers > 1 ? b.layerSpacing() : b.spacing;
+                os  << "        bottom" << nl << "        {" << nl
+                    << "            type        annulus;" << nl
+                    << "            centre      (0 0 0);" << nl
+                    << "            innerRadius " << b.firstRing - 0.5*dr << ";" << nl
+                    << "            outerRadius " << b.lastRing + 0.5*dr << ";" << nl
+                    << "            spacing     " << b.spacing << ";" << nl
+                    << "            rings       " << b.rings << ";" << nl;
+                if (sector)
+                {
+                    os  << "            angle       " << angle << ";" << nl;
+                }
+                os  << "            zMin        " << b.zFirst - 0.5*dz << ";" << nl
+                    << "            zMax        " << b.zLast + 0.5*dz << ";" << nl
+                    << "            layers      " << b.layers << ";" << nl
+                    << "        }" << nl;
+            }
+            os  << "    }" << nl;
         }
         os  << "}" << nl;
     };
@@ -492,15 +534,6 @@ int main(int argc, char *argv[])
     solidsFill solids;
     if (c > 0)
     {
-        if (cup)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'solidsMassFraction' in dictionary " << dict.name()
-                << ": solids are filled in the annulus2D, slab3D and"
-                << " sector3D scenes, not in " << scene << " (the solids'"
-                << " fill of the whole cup, gap and bottom, is not written"
-                << " yet)" << nl << exit(FatalIOError);
-        }
         // The densities of the other dictionaries (which can include the
         // geometry now)
         IOdictionary sphDict
@@ -536,7 +569,7 @@ int main(int argc, char *argv[])
         // slab3D: the coupling's search needs two supports (2 h_c each)
         // in the periodic length; sector3D: its images to a support
         // beyond the seams in the box
-        if (slab)
+        if (threeD)
         {
             scalar hc = 3*d;
             if (isFile(runTime.path()/runTime.constant()/"couplingProperties"))
@@ -562,7 +595,7 @@ int main(int argc, char *argv[])
                     );
                 }
             }
-            minSlab = 4*hc*(1 + 1e-9);
+            minSlab = slab ? 4*hc*(1 + 1e-9) : 0;
             solidsReach = 2*hc + d;
         }
 
@@ -588,18 +621,57 @@ int main(int argc, char *argv[])
         }
         solids.packing = vm::packGap
         (
-            Ri, Ro, d, phi, slab ? depth : 0, sector ? int(S) : 1
+            Ri, Ro, d, phi, slab ? depth : (cup ? fillLength : 0),
+            sector ? int(S) : 1
         );
         const vm::gapPacking& p = solids.packing;
-        if (p.count() == 0 || p.closest < vm::packingClearance*d)
+        if (cup && p.count() > 0)
+        {
+            // Under the bob: clear of its end face and of the gap's first
+            // layer (fillLength/(2 layers) above the end) by the packing's
+            // clearance
+            const scalar zFirstGap = 0.5*fillLength/p.layers;
+            const scalar zTop =
+                -max(0.5*vm::packingClearance*d, vm::packingClearance*d - zFirstGap);
+            solids.bottom = vm::packBottom
+            (
+                Ro, -fillBottom, fillBottom, zTop, d, phi,
+                angle*constant::mathematical::pi/180
+            );
+            const vm::bottomPacking& b = solids.bottom;
+            if
+            (
+                b.count == 0 || b.closest < vm::packingClearance*d
+             || std::abs(b.volumeFraction/phi - 1) > 0.01
+            )
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'solidsMassFraction " << c << "' in dictionary "
+                    << dict.name() << ": a volume fraction of " << phi
+                    << " does not fit in rings and layers of spheres of "
+                    << d << " m under the bob (bottom gap " << fillBottom
+                    << " m): the nearest packing holds a fraction of "
+                    << b.volumeFraction << " with closest centres "
+                    << b.closest/d << " d (within 1 % and at least "
+                    << vm::packingClearance << " d needed)"
+                    << nl << exit(FatalIOError);
+            }
+        }
+        if
+        (
+            p.count() == 0 || p.closest < vm::packingClearance*d
+         || std::abs(p.volumeFraction/phi - 1) > 0.01
+        )
         {
             FatalIOErrorInFunction(dict)
                 << "Entry 'solidsMassFraction " << c << "' in dictionary "
                 << dict.name() << ": a volume fraction of " << phi
                 << " does not fit in staggered rings"
-                << (slab ? " and layers" : "") << " of spheres of " << d
-                << " m in the gap (closest centres " << p.closest/d
-                << " d, at least " << vm::packingClearance << " d needed)"
+                << (threeD ? " and layers" : "") << " of spheres of " << d
+                << " m in the gap: the nearest packing holds "
+                << p.volumeFraction << " with closest centres "
+                << p.closest/d << " d (within 1 % and at least "
+                << vm::packingClearance << " d needed)"
                 << nl << exit(FatalIOError);
         }
         write(&solids);
@@ -612,6 +684,15 @@ int main(int argc, char *argv[])
             << (sector ? ", in the sector" : "")
             << "), volume fraction " << p.volumeFraction
             << ", closest centres " << p.closest/d << " d" << nl;
+        if (cup)
+        {
+            const vm::bottomPacking& b = solids.bottom;
+            Info<< "Solids under the bob: " << b.count << " spheres in "
+                << b.rings << " rings (from r = " << b.firstRing << " m) x "
+                << b.layers << " layers, volume fraction "
+                << b.volumeFraction << ", closest centres at least "
+                << b.closest/d << " d" << nl;
+        }
     }
 
     if (!(c > 0))

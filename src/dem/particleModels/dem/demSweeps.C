@@ -357,10 +357,11 @@ void Foam::slurry::particleModels::dem::particleSweep
                     found.clear();
                     if (!W.isSurface())
                     {
-                        demLib::meshContact mc;
-                        if (W.contact(x0, Rp, mc))
+                        demLib::meshContact mc[3];
+                        const int nc = W.contacts(x0, Rp, mc);
+                        for (int q = 0; q < nc; ++q)
                         {
-                            found.push_back(mc);
+                            found.push_back(mc[q]);
                         }
                         ++c;
                     }

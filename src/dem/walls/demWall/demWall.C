@@ -7,6 +7,7 @@
 #include "Time.H"
 #include "triSurface.H"
 #include "FlatOutput.H"
+#include "Vector2D.H"
 #include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -42,6 +43,9 @@ Foam::slurry::dem::demWall::demWall
     axis_(vec3::UnitZ()),
     radius_(0),
     inside_(true),
+    closed_(false),
+    a0_(0),
+    a1_(0),
     scale_(1),
     rotationInvariant_(false),
     torqueCentre0_(vec3::Zero())
@@ -157,6 +161,14 @@ Foam::slurry::dem::demWall::demWall
         axis_ = toVec3(dict.get<vector>("axis")).normalized();
         radius_ = dict.get<scalar>("radius");
         inside_ = (geomDict.get<word>("fluidSide") == "inside");
+        if (dict.found("extent"))
+        {
+            // (checked by the geometry library's cylinder)
+            const Vector2D<scalar> e = dict.get<Vector2D<scalar>>("extent");
+            closed_ = true;
+            a0_ = e.x();
+            a1_ = e.y();
+        }
     }
     torqueCentre0_ = analytic_->torqueCentre();
 
@@ -251,7 +263,13 @@ void Foam::slurry::dem::demWall::writeInfo
         analytic_->writeInfo(os);
         if (shape_ == shapeType::cylinder)
         {
-            os  << " (particles " << (inside_ ? "inside" : "outside") << ")";
+            os  << " (particles " << (inside_ ? "inside" : "outside");
+            if (closed_)
+            {
+                os  << ", closed at " << a0_ << " and " << a1_
+                    << " along the axis";
+            }
+            os  << ")";
         }
     }
 }

@@ -20,7 +20,12 @@ Description
       - cylinder of radius \f$ R_c \f$: \f$ d = R_c - r \f$ for particles
         inside (a drum, a cup), \f$ d = r - R_c \f$ outside (a bob), r the
         distance from the axis, normal along the radius towards the
-        particles;
+        particles; with an 'extent' (a0 a1) closed by flat ends there
+        (axial coordinates from the centre): particles outside (a bob
+        with its end face) touch the nearest of side, end faces and rim
+        edges (features 0, 1-2, 3-4), particles inside (a cup with its
+        bottom) every face within reach, the side and the ends (a sphere
+        in the corner touches both);
       - triSurface: the contacts of triMesh (faces, edges and vertices,
         each touched feature once, two-sided).
     A particle of radius R touches when d < R; the overlap is R - d.  The
@@ -39,6 +44,7 @@ Usage
                 axis         (0 0 1);
                 radius       0.05;
                 particleSide inside;        // inside | outside
+                extent       (0 0.1);       // optional: closed ends [m]
                 material     steel;
                 motion { origin (0 0 0); axis (0 0 1); omega constant 3; }
             }
@@ -60,6 +66,7 @@ Usage
         point normal | plane: a point and the normal            | plane
         centre axis radius | cylinder                           | cylinder
         particleSide | cylinder: inside or outside (or fluidSide) | cylinder
+        extent       | cylinder: closed from a0 to a1 along the axis [m] | no
         file         | triSurface: STL/OBJ file, relative to constant/triSurface | triSurface
         scale        | triSurface: factor on the points         | no (1)
     \endtable
@@ -121,11 +128,15 @@ private:
         vec3 point_;
         vec3 normal_;
 
-        // Cylinder
+        // Cylinder; closed by flat ends at the axial coordinates a0, a1
+        // from the centre (extent) or infinite
         vec3 centre_;
         vec3 axis_;
         double radius_;
         bool inside_;
+        bool closed_;
+        double a0_;
+        double a1_;
 
         // triSurface
         fileName file_;
@@ -177,9 +188,110 @@ public:
             {
                 return (x0 - point_).dot(normal_);
             }
+            if (closed_)
+            {
+                return analytic_->signedDistance0(x0);
+            }
             const vec3 d = x0 - centre_;
             const double r = (d - d.dot(axis_)*axis_).norm();
             return inside_ ? radius_ - r : r - radius_;
+        }
+
+        //- The contacts of the sphere (x0, R) with a plane or cylinder
+        //  written to c[0 ..), their number returned (at most 3): one for
+        //  a plane or an infinite cylinder; a closed cylinder with the
+        //  particles outside (a bob with its end face) gives the nearest
+        //  of side (feature 0), end faces (1: a0, 2: a1) and rim edges (3,
+        //  4); with the particles inside (a cup with its bottom) every
+        //  face within reach, side and ends, each a contact (a sphere in
+        //  the corner touches both)
+        int contacts(const vec3& x0, const double R, meshContact* c) const
+        {
+            if (shape_ == shapeType::plane || !closed_)
+            {
+                return contact(x0, R, c[0]) ? 1 : 0;
+            }
+            const vec3 d = x0 - centre_;
+            const double a = d.dot(axis_);
+            const vec3 rv = d - a*axis_;
+            const double r = rv.norm();
+            const vec3 u = r > 0 ? vec3(rv/r) : vec3(vec3::Zero());
+            int n = 0;
+            if (inside_)
+            {
+                if (r > 0 && radius_ - r < R && a > a0_ && a < a1_)
+                {
+                    c[n].feature = 0;
+                    c[n].distance = radius_ - r;
+                    c[n].normal = -u;
+                    c[n].point = x0 + c[n].distance*u;
+                    ++n;
+                }
+                if (a - a0_ < R && r < radius_)
+                {
+                    c[n].feature = 1;
+                    c[n].distance = a - a0_;
+                    c[n].normal = axis_;
+                    c[n].point = x0 - c[n].distance*axis_;
+                    ++n;
+                }
+                if (a1_ - a < R && r < radius_)
+                {
+                    c[n].feature = 2;
+                    c[n].distance = a1_ - a;
+                    c[n].normal = -axis_;
+                    c[n].point = x0 + c[n].distance*axis_;
+                    ++n;
+                }
+                return n;
+            }
+
+            // Outside the solid: the nearest point of its surface
+            const double da = std::max(a0_ - a, a - a1_);
+            const double dr = r - radius_;
+            meshContact& m = c[0];
+            if (da <= 0)
+            {
+                // Beside it (or in it: the nearer of side and faces)
+                if (dr >= da || !(r > 0))
+                {
+                    m.feature = 0;
+                    m.distance = dr;
+                    m.normal = u;
+                }
+                else
+                {
+                    const bool low = (a - a0_ < a1_ - a);
+                    m.feature = low ? 1 : 2;
+                    m.distance = da;
+                    m.normal = low ? vec3(-axis_) : axis_;
+                }
+            }
+            else if (dr <= 0)
+            {
+                // Over an end face
+                const bool low = (a < a0_);
+                m.feature = low ? 1 : 2;
+                m.distance = da;
+                m.normal = low ? vec3(-axis_) : axis_;
+            }
+            else
+            {
+                // Off a rim edge
+                const bool low = (a < a0_);
+                const vec3 e =
+                    centre_ + (low ? a0_ : a1_)*axis_ + radius_*u;
+                const vec3 t = x0 - e;
+                m.feature = low ? 3 : 4;
+                m.distance = t.norm();
+                m.normal = t/m.distance;
+            }
+            if (!(m.distance < R))
+            {
+                return 0;
+            }
+            m.point = x0 - m.distance*m.normal;
+            return 1;
         }
 
         //- Contact of the sphere (x0, R) with a plane or cylinder: true

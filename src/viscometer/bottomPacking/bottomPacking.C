@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "bottomPacking.H"
+#include "gapPacking.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+int Foam::slurry::viscometer::spheresOnRing
+(
+    const double r,
+    const double s,
+    const double angle
+)
+{
+    return std::max(1, int(std::lround(angle*r/s)));
+}
+
+
+namespace
+{
+
+//- Distance of neighbours along a ring: the chord of a step, or of the
+//  sector's angle to its own image; none for a lone sphere of the whole
+//  ring
+double ringChord(const double r, const int n, const double angle)
+{
+    const double twoPi = 6.283185307179586;
+    if (n == 1 && angle >= twoPi*(1 - 1e-12))
+    {
+        return std::numeric_limits<double>::max();
+    }
+    return 2*r*std::sin(0.5*angle/n);
+}
+
+} // End anonymous namespace
+
+
+Foam::slurry::viscometer::bottomPacking
+Foam::slurry::viscometer::packBottom
+(
+    const double Ro,
+    const double zBottom,
+    const double H,
+    const double zTop,
+    const double d,
+    const double phi,
+    const double angle
+)
+{
+    bottomPacking none;
+    const double R = 0.5*d;
+    const double rOut = Ro - R;
+    const double zLo = zBottom + R;
+    if (!(phi > 0) || !(d > 0) || !(rOut > 0) || !(zTop >= zLo))
+    {
+        return none;
+    }
+    const double clearance = packingClearance*d;
+    const double target = phi*0.5*angle*Ro*Ro*H/(3.14159265358979323846/6*d*d*d);
+
+    // Of the layer counts the band allows and the ring spacings s (the
+    // spacing along a ring too) from the packing's clearance up, the
+    // arrangements whose count is within 1 % of the fraction's, the one
+    // with the widest closest spacing (or the nearest count)
+    bottomPacking best = none;
+    double bestDeviation = std::numeric_limits<double>::max();
+    const double band = zTop - zLo;
+    const int layersMax = 1 + int(std::floor(band/clearance + 1e-9));
+    const double s0 = d*std::cbrt(3.14159265358979323846/(6*phi));
+    for (int nz = 1; nz <= layersMax; ++nz)
+    {
+        const double dz = nz > 1 ? band/(nz - 1) : 0;
+        for (double s = clearance; s < 3*s0; s *= 1.002)
+        {
+            bottomPacking p;
+            p.spacing = s;
+            p.layers = nz;
+            p.zFirst = zLo;
+            p.zLast = nz > 1 ? zTop : zLo;
+
+            // Rings s apart inwards from the cup, down to the innermost
+            // whose spheres clear each other (and their images)
+            p.lastRing = rOut;
+            int nr = 0;
+            double closest = std::numeric_limits<double>::max();
+            for (int k = 0; ; ++k)
+            {
+                const double r = rOut - k*s;
+                if (r < 0.5*s)
+                {
+                    break;
+                }
+                const double c =
+                    ringChord(r, spheresOnRing(r, s, angle), angle);
+                if (c < clearance)
+                {
+                    break;
+                }
+                closest = std::min(closest, c);
+                nr = k + 1;
+            }
+            if (nr == 0)
+            {
+                continue;
+            }
+            p.rings = nr;
+            p.firstRing = rOut - (nr - 1)*s;
+            long perLayer = 0;
+            for (int k = 0; k < nr; ++k)
+            {
+                perLayer += spheresOnRing(p.firstRing + k*s, s, angle);
+            }
+            p.count = perLayer*nz;
+            p.volumeFraction = phi*p.count/target;
+            if (nr > 1)
+            {
+                closest = std::min(closest, s);
+            }
+            if (nz > 1)
+            {
+                closest = std::min(closest, dz);
+            }
+            p.closest = closest;
+
+            const double deviation =
+                std::max(std::abs(p.count/target - 1), 0.01);
+            if
+            (
+                deviation < bestDeviation
+             || (deviation == bestDeviation && p.closest > best.closest)
+            )
+            {
+                best = p;
+                bestDeviation = deviation;
+            }
+        }
+    }
+    return best;
+}
+
+
+// ************************************************************************* //
