@@ -337,7 +337,9 @@ void Foam::slurry::viscometerControl::update
     {
         return;
     }
+    const label windowsBefore = detector_.nWindows();
     const bool steady = detector_.add(total, dt);
+    const bool windowEnded = detector_.nWindows() > windowsBefore;
     if (!windowSet_ && detector_.nWindows() == 1)
     {
         // The window from the gap's relaxation time at this torque
@@ -366,7 +368,9 @@ void Foam::slurry::viscometerControl::update
             << detector_.window() << " s" << endl;
         return;
     }
-    const bool timedOut = (t - rampEnd >= maxTime_) && detector_.nWindows() > 0;
+    // Past maxTime: recorded at the end of the window under way, so the
+    // value is the latest window's mean (not one window older)
+    const bool timedOut = (t - rampEnd >= maxTime_) && windowEnded;
     if (steady || timedOut)
     {
         record r;

@@ -21,7 +21,9 @@ Description
     recorded speeds (0.3 before: a longer wait, never a short one), rho
     the mean density of the liquid (the sets with a pressure field).  After the last speed the run writes and
     ends.  A speed that is not steady after 'maxTime' is recorded with
-    steady = 0 and a warning.
+    steady = 0 and a warning at the end of the window under way then (so
+    the value is the latest window's mean, not one window older: a speed
+    may run up to a window past maxTime).
 
     The bob torque is the sum over the particle models (SPH pressure and
     viscous loads, DEM contacts) of the torque about the bob axis (z
