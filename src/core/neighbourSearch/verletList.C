@@ -82,7 +82,7 @@ void Foam::slurry::verletList::build
     #ifdef _OPENMP
     nThreads = omp_get_max_threads();
     #endif
-    if (n < parallelThreshold)
+    if (n < neighbourThreshold)
     {
         nThreads = 1;
     }

@@ -55,6 +55,14 @@ static_assert
 //  machine spinning threads slow everything down)
 constexpr std::size_t parallelThreshold = 4096;
 
+//- The same for loops whose work per particle is a sum over its
+//  neighbours (the SPH, DEM and coupling sweeps and list builds): tens to
+//  hundreds of pair terms per particle pay for the team from a few
+//  hundred particles (a sector3D slurry of 1 459 particles, 165 steps:
+//  1.72 times faster on two threads than on one, side by side; with
+//  every loop at 4096 it ran on one thread either way)
+constexpr std::size_t neighbourThreshold = 512;
+
 //- Kind of storage of a field
 enum class fieldKind { real, integer };
 

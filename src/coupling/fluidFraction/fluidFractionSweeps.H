@@ -104,7 +104,7 @@ inline std::size_t fluidFractionSweep
     std::size_t nBounded = 0;
 
     #pragma omp parallel for schedule(static) reduction(+:nBounded) \
-        if (nFluid > parallelThreshold)
+        if (nFluid > neighbourThreshold)
     for (std::size_t a = 0; a < nFluid; ++a)
     {
         double solid = 0;
@@ -193,7 +193,7 @@ inline std::size_t spreadNormalisationSweep
     std::size_t nOrphans = 0;
 
     #pragma omp parallel for schedule(static) reduction(+:nOrphans) \
-        if (nSolid > parallelThreshold)
+        if (nSolid > neighbourThreshold)
     for (std::size_t i = 0; i < nSolid; ++i)
     {
         double sum = 0;
@@ -233,7 +233,7 @@ inline void spreadReactionSweep
     vec3* fFluid
 )
 {
-    #pragma omp parallel for schedule(static) if (nFluid > parallelThreshold)
+    #pragma omp parallel for schedule(static) if (nFluid > neighbourThreshold)
     for (std::size_t a = 0; a < nFluid; ++a)
     {
         vec3 f = vec3::Zero();
@@ -264,7 +264,7 @@ inline void shepardInterpolationSweep
     Type* value
 )
 {
-    #pragma omp parallel for schedule(static) if (nSolid > parallelThreshold)
+    #pragma omp parallel for schedule(static) if (nSolid > neighbourThreshold)
     for (std::size_t i = 0; i < nSolid; ++i)
     {
         Type sum = zeroValue<Type>();

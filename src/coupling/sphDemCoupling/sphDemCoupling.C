@@ -394,7 +394,7 @@ void Foam::slurry::sphDemCoupling::beforeStep()
     (
         [&](const auto& K)
         {
-            #pragma omp parallel for reduction(+:orphans) schedule(static) if(nS >= parallelThreshold)
+            #pragma omp parallel for reduction(+:orphans) schedule(static) if(nS >= neighbourThreshold)
             for (std::size_t i = 0; i < nS; ++i)
             {
                 // Shepard sums of the liquid at the particle

@@ -241,7 +241,7 @@ void Foam::slurry::dem::pairContactList::build
     #ifdef _OPENMP
     nThreads = omp_get_max_threads();
     #endif
-    if (n < parallelThreshold)
+    if (n < neighbourThreshold)
     {
         nThreads = 1;
     }

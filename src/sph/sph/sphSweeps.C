@@ -394,14 +394,14 @@ void Foam::slurry::particleModels::sph::wallPass
         set_.found("fluidFraction")
       ? set_.get<double>("fluidFraction").begin()
       : nullptr;
-    #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
+    #pragma omp parallel for schedule(static) if(nF >= neighbourThreshold)
     for (std::size_t i = 0; i < nF; ++i)
     {
         P[i] = eos_.pressure(eps ? rhoF[i]/eps[i] : rhoF[i]);
     }
     const double* PA = withImages(P, pAll_);
 
-    #pragma omp parallel for schedule(static) if(nW >= parallelThreshold)
+    #pragma omp parallel for schedule(static) if(nW >= neighbourThreshold)
     for (std::size_t w = 0; w < nW; ++w)
     {
         const std::size_t i = nFA + w;
@@ -487,7 +487,7 @@ void Foam::slurry::particleModels::sph::shearRatePass
     const double rc2 = K.support()*K.support();
     const double invH = 1/h_;
 
-    #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
+    #pragma omp parallel for schedule(static) if(nF >= neighbourThreshold)
     for (std::size_t a = 0; a < nF; ++a)
     {
         Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
@@ -858,7 +858,7 @@ void Foam::slurry::particleModels::sph::forcePass
     mOverRho_.resize(nFA + nW);
     double* pr2 = pOverRho2_.data();
     double* mr = mOverRho_.data();
-    #pragma omp parallel for schedule(static) if(nFA >= parallelThreshold)
+    #pragma omp parallel for schedule(static) if(nFA >= neighbourThreshold)
     for (std::size_t b = 0; b < nFA; ++b)
     {
         pr2[b] = P[b]/(rho[b]*rho[b]);
@@ -870,7 +870,7 @@ void Foam::slurry::particleModels::sph::forcePass
         mr[nFA + w] = wMass_[w]/wRho_[w];
     }
 
-    #pragma omp parallel if(nF >= parallelThreshold)
+    #pragma omp parallel if(nF >= neighbourThreshold)
     {
         int thread = 0;
         #ifdef _OPENMP

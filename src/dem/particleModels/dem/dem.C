@@ -526,7 +526,7 @@ void Foam::slurry::particleModels::dem::buildWallCandidates()
     #ifdef _OPENMP
     nThreads = omp_get_max_threads();
     #endif
-    if (n < parallelThreshold)
+    if (n < neighbourThreshold)
     {
         nThreads = 1;
     }

@@ -571,7 +571,7 @@ private:
         //  (nothing if the order is unchanged)
         void reorder();
 
-        //- Threads of the sweeps: all, or one below parallelThreshold
+        //- Threads of the sweeps: all, or one below neighbourThreshold
         //  particles
         int nThreads() const;
 

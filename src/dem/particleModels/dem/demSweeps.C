@@ -36,7 +36,7 @@ int Foam::slurry::particleModels::dem::nThreads() const
     #ifdef _OPENMP
     nt = omp_get_max_threads();
     #endif
-    return set_.size() >= parallelThreshold ? nt : 1;
+    return set_.size() >= neighbourThreshold ? nt : 1;
 }
 
 
