@@ -854,9 +854,11 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
 
     // Rotational periodicity: the particles that drift through a seam
     const sectorPeriodicity* sector = sector_.get();
+    std::vector<vec3*> turning;
     if (sector)
     {
         wrapped_.assign(n, 0);
+        turning = turningFields();
     }
     int* wrapped = wrapped_.data();
     bool anyWrapped = false;
@@ -904,7 +906,7 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
             if (k != 0)
             {
                 wrapped[i] = k;
-                turnParticle(i, k);
+                turnParticle(i, k, turning);
                 anyWrapped = true;
             }
         }

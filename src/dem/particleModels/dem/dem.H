@@ -552,9 +552,19 @@ private:
         //  the sector, its vectors turned with it (the start)
         void wrapIntoSector();
 
-        //- A particle wrapped by k sector angles in a drift: its vectors,
-        //  and the coupling's on it, turned with it
-        void turnParticle(const std::size_t i, const int k);
+        //- The vector fields of the set that turn with a wrapped
+        //  particle: velocity, angular velocity and the coupling's held
+        //  ones (looked up once, before a particle loop)
+        std::vector<vec3*> turningFields();
+
+        //- A particle wrapped by k sector angles in a drift: its vectors
+        //  (fields of turningFields()) turned with it
+        void turnParticle
+        (
+            const std::size_t i,
+            const int k,
+            const std::vector<vec3*>& fields
+        );
 
         //- After a drift in which particles wrapped: their contact
         //  histories re-keyed and turned

@@ -16,28 +16,25 @@ void Foam::slurry::particleModels::dem::wrapIntoSector()
 {
     const std::size_t n = set_.size();
     vec3* x = set_.position();
+    const std::vector<vec3*> fields = turningFields();
     for (std::size_t i = 0; i < n; ++i)
     {
         const int k = sector_->wrap(x[i]);
         if (k != 0)
         {
-            turnParticle(i, k);
+            turnParticle(i, k, fields);
         }
     }
 }
 
 
-void Foam::slurry::particleModels::dem::turnParticle
-(
-    const std::size_t i,
-    const int k
-)
+std::vector<Foam::slurry::vec3*>
+Foam::slurry::particleModels::dem::turningFields()
 {
-    const Eigen::Matrix3d& T = images_->turn(k);
-    vec3* v = set_.velocity();
-    vec3* w = set_.get<vec3>("angularVelocity").begin();
-    v[i] = T*v[i];
-    w[i] = T*w[i];
+    std::vector<vec3*> fields
+    {
+        set_.velocity(), set_.get<vec3>("angularVelocity").begin()
+    };
 
     // The coupling's vectors, held over the solver step
     for
@@ -48,13 +45,28 @@ void Foam::slurry::particleModels::dem::turnParticle
     {
         if (set_.found(f))
         {
-            vec3& u = set_.get<vec3>(f).begin()[i];
-            u = T*u;
+            fields.push_back(set_.get<vec3>(f).begin());
         }
     }
-    if (i < startVelocity_.size())
+    if (startVelocity_.size() == set_.size() && !startVelocity_.empty())
     {
-        startVelocity_[i] = T*startVelocity_[i];
+        fields.push_back(startVelocity_.data());
+    }
+    return fields;
+}
+
+
+void Foam::slurry::particleModels::dem::turnParticle
+(
+    const std::size_t i,
+    const int k,
+    const std::vector<vec3*>& fields
+)
+{
+    const Eigen::Matrix3d& T = images_->turn(k);
+    for (vec3* f : fields)
+    {
+        f[i] = T*f[i];
     }
     if (i < stepTurn_.size())
     {
