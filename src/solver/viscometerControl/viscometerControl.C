@@ -163,7 +163,7 @@ Foam::slurry::viscometerControl::viscometerControl
             "scene", "innerRadius", "outerRadius", "length", "bottomGap",
             "speeds", "rampTime", "resolution", "bobWall", "steadyState",
             "solidsMassFraction", "solidsSet", "wallMaterial", "slabThickness",
-            "sectorAngle",
+            "sectorAngle", "solidsArrangement", "solidsSeed",
             "flowCurve"
         }
     );

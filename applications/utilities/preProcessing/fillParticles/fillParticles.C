@@ -26,7 +26,13 @@ Description
         repeated along z between centre.z + zMin and centre.z + zMax, a
         spacing apart or in 'layers' layers evenly, alternate layers then
         staggered by half a step too (a start packing of solids, see
-        viscometer::gapPacking).
+        viscometer::gapPacking); with 'arrangement random' instead
+        'count' centres at random between innerRadius and outerRadius
+        (and zMin and zMax in 3D), at least 'minDistance' apart,
+        reproducible by 'seed' (packAnnulusRandomly: a start packing of
+        solids without rings and layers to lock into); the sector and z
+        are periodic as the domain of constant/sphDemProperties is, and
+        the range must then be the domain's.
     Each particle gets its volume (field 'volume'), from which SPH sets
     its mass.
     Velocities are uniform, optionally with a uniform random perturbation
@@ -70,14 +76,28 @@ Usage
 #include "Random.H"
 #include "inputChecks.H"
 #include "hdf5Checkpoint.H"
+#include "randomAnnulusPacking.H"
 #include "mathematicalConstants.H"
 
 using namespace Foam;
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
+//- What the fill needs of the domain (constant/sphDemProperties)
+struct domainInfo
+{
+    label dimension = 3;
+    bool periodicZ = false;
+    scalar zMin = 0;
+    scalar zMax = 0;
+
+    //- Rotational periodicity's angle [deg], 0 for none
+    scalar sectorAngle = 0;
+};
+
+
 //- Rings of an annulus about the z axis (layers along z in 3D)
-void fillAnnulus
+void fillAnnulusLattice
 (
     const dictionary& region,
     const label dimension,
@@ -88,8 +108,8 @@ void fillAnnulus
     slurry::input::checkEntries
     (
         region,
-        {"type", "centre", "innerRadius", "outerRadius", "spacing",
-         "rings", "perRing", "angle", "zMin", "zMax", "layers"}
+        {"type", "arrangement", "centre", "innerRadius", "outerRadius",
+         "spacing", "rings", "perRing", "angle", "zMin", "zMax", "layers"}
     );
     const vector c = slurry::input::readVector(region, "centre", "centre [m]");
     const scalar ri =
@@ -196,6 +216,119 @@ void fillAnnulus
                 volumes.push_back(r*dTheta*dr*depth);
             }
         }
+    }
+}
+
+
+//- Centres at random in an annulus about the z axis, apart by minDistance
+void fillAnnulusRandom
+(
+    const dictionary& region,
+    const domainInfo& domain,
+    std::vector<slurry::vec3>& points,
+    std::vector<scalar>& volumes
+)
+{
+    slurry::input::checkEntries
+    (
+        region,
+        {"type", "arrangement", "centre", "innerRadius", "outerRadius",
+         "count", "minDistance", "seed", "angle", "zMin", "zMax"}
+    );
+    const vector c = slurry::input::readVector(region, "centre", "centre [m]");
+    if (mag(vector(c.x(), c.y(), 0)) > 0)
+    {
+        FatalIOErrorInFunction(region)
+            << "Entry 'centre' in dictionary " << region.name()
+            << ": a random annulus is about the z axis, expected (0 0 z)"
+            << nl << exit(FatalIOError);
+    }
+    slurry::annulusRegion g;
+    g.rMin = slurry::input::readPositive
+    (
+        region, "innerRadius", "smallest radius of the centres [m]"
+    );
+    g.rMax = slurry::input::readPositive
+    (
+        region, "outerRadius", "largest radius of the centres [m]"
+    );
+    const label count = slurry::input::readLabelAtLeast
+    (
+        region, "count", 1, "number of particles"
+    );
+    const scalar minDistance = slurry::input::readPositive
+    (
+        region, "minDistance", "smallest centre distance [m]"
+    );
+    const label seed = region.getOrDefault<label>("seed", 1);
+    const scalar angleDeg = slurry::input::readInRangeOrDefault
+    (
+        region, "angle", SMALL, 360, 360, "sector angle [deg]"
+    );
+    if (angleDeg < 360 && mag(angleDeg - domain.sectorAngle) > 1e-9*angleDeg)
+    {
+        FatalIOErrorInFunction(region)
+            << "Entry 'angle' " << angleDeg << " in dictionary "
+            << region.name() << ": a random packing of a sector needs the"
+            << " domain's rotationalPeriodicity of the same angle"
+            << " (constant/sphDemProperties has "
+            << (domain.sectorAngle > 0 ? name(domain.sectorAngle) : word("none"))
+            << ")" << nl << exit(FatalIOError);
+    }
+    g.angle = angleDeg*constant::mathematical::pi/180;
+    g.zMin = g.zMax = c.z();
+    if (domain.dimension == 3)
+    {
+        g.zMin = c.z() + region.get<scalar>("zMin");
+        g.zMax = c.z() + region.get<scalar>("zMax");
+        g.periodicZ = domain.periodicZ;
+        if
+        (
+            g.periodicZ
+         && (
+                mag(g.zMin - domain.zMin) > 1e-9*minDistance
+             || mag(g.zMax - domain.zMax) > 1e-9*minDistance
+            )
+        )
+        {
+            FatalIOErrorInFunction(region)
+                << "Entries 'zMin' and 'zMax' in dictionary " << region.name()
+                << ": the domain is periodic along z, so a random packing"
+                << " must span its z range " << domain.zMin << " to "
+                << domain.zMax << nl << exit(FatalIOError);
+        }
+    }
+    const std::string wrong = g.check(minDistance);
+    if (!wrong.empty())
+    {
+        FatalIOErrorInFunction(region)
+            << "Dictionary " << region.name() << ": " << wrong.c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    const slurry::randomPacking p =
+        slurry::packAnnulusRandomly(g, count, minDistance, std::uint64_t(seed));
+    if (!p.converged)
+    {
+        FatalIOErrorInFunction(region)
+            << "Dictionary " << region.name() << ": " << count
+            << " centres do not fit " << minDistance << " apart (closest "
+            << p.closest << " after " << p.sweeps << " sweeps"
+            << (p.stalled ? ", jammed" : "") << "): the fraction is beyond"
+            << " a random packing of that distance"
+            << nl << exit(FatalIOError);
+    }
+    Info<< "    random annulus: " << count << " centres, closest "
+        << p.closest << " (" << p.closest/minDistance << " minDistance) after "
+        << p.sweeps << " sweeps" << nl;
+
+    const scalar volume =
+        0.5*g.angle*(sqr(g.rMax) - sqr(g.rMin))
+       *(domain.dimension == 3 ? g.zMax - g.zMin : 1)/count;
+    for (const slurry::vec3& x : p.centres)
+    {
+        points.push_back(x);
+        volumes.push_back(volume);
     }
 }
 
@@ -309,9 +442,10 @@ slurry::particleSet fillSet
 (
     const word& name,
     const dictionary& dict,
-    const label dimension
+    const domainInfo& domain
 )
 {
+    const label dimension = domain.dimension;
     slurry::input::checkEntries
     (
         dict,
@@ -336,9 +470,20 @@ slurry::particleSet fillSet
         {
             fillBox(e.dict(), dimension, points, volumes);
         }
+        else if
+        (
+            e.dict().found("arrangement")
+         && slurry::input::readChoice
+            (
+                e.dict(), "arrangement", {"lattice", "random"}
+            ) == "random"
+        )
+        {
+            fillAnnulusRandom(e.dict(), domain, points, volumes);
+        }
         else
         {
-            fillAnnulus(e.dict(), dimension, points, volumes);
+            fillAnnulusLattice(e.dict(), dimension, points, volumes);
         }
     }
 
@@ -426,7 +571,8 @@ int main(int argc, char *argv[])
     slurry::input::checkEntries(fillDict, {"particleSets"});
 
     // The case's dimension (2D: z of positions and velocities is zero)
-    label dimension = 3;
+    // and periodicity
+    domainInfo domain;
     {
         IOdictionary props
         (
@@ -439,7 +585,22 @@ int main(int argc, char *argv[])
                 IOobject::NO_WRITE
             )
         );
-        dimension = props.getOrDefault<label>("dimension", 3);
+        domain.dimension = props.getOrDefault<label>("dimension", 3);
+        if (const dictionary* box = props.findDict("domain"))
+        {
+            const wordList periodic =
+                box->getOrDefault<wordList>("periodic", wordList());
+            domain.periodicZ = periodic.found("z");
+            if (domain.periodicZ)
+            {
+                domain.zMin = box->get<vector>("min").z();
+                domain.zMax = box->get<vector>("max").z();
+            }
+            if (const dictionary* rot = box->findDict("rotationalPeriodicity"))
+            {
+                domain.sectorAngle = rot->get<scalar>("angle");
+            }
+        }
     }
     const dictionary& setsDict =
         slurry::input::subDict(fillDict, "particleSets");
@@ -455,7 +616,7 @@ int main(int argc, char *argv[])
                 << " must be a particle set sub-dictionary" << nl
                 << exit(FatalIOError);
         }
-        sets.push_back(fillSet(e.keyword(), e.dict(), dimension));
+        sets.push_back(fillSet(e.keyword(), e.dict(), domain));
     }
 
     std::vector<const slurry::particleSet*> ptrs;

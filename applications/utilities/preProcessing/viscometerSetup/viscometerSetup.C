@@ -44,6 +44,11 @@ Description
         not clear each other or their images, left to the liquid); the
         DEM walls closed as the liquid's, the bob at its end and the cup
         at its bottom.
+        'solidsArrangement random' puts the gap's spheres (the same
+        count) at random instead, at least 1.02 d apart and clear of the
+        walls (packAnnulusRandomly through fillParticles): no rings and
+        layers that lock into each other when the shear slides them into
+        line.  Under the bob the lattice stays.
     The case dictionaries use it as
     \verbatim
         #include "viscometerGeometry"         // in constant/
@@ -93,6 +98,8 @@ Usage
         solidsMassFraction 0.3;     // optional, default 0 (pure liquid)
         solidsSet    solids;        // optional, default solids
         wallMaterial steel;         // optional, default steel (demProperties)
+        solidsArrangement random;   // optional: lattice (default) or random
+        solidsSeed   1;             // optional, default 1 (random)
     \endverbatim
     (1) Optional: DIN 53019 / ISO 3219 proportions (Ro/Ri 1.0847, L 3 Ri,
         bob 13.33 mm or five solids diameters across the gap) and the
@@ -328,6 +335,13 @@ int main(int argc, char *argv[])
     const word solidsSet = dict.getOrDefault<word>("solidsSet", "solids");
     const word wallMaterial =
         dict.getOrDefault<word>("wallMaterial", "steel");
+    const bool randomSolids =
+        dict.found("solidsArrangement")
+     && slurry::input::readChoice
+        (
+            dict, "solidsArrangement", {"lattice", "random"}
+        ) == "random";
+    const label solidsSeed = dict.getOrDefault<label>("solidsSeed", 1);
 
     // The solids' rings (and layers), filled in once the case
     // dictionaries that include the geometry can be read
@@ -484,22 +498,50 @@ int main(int argc, char *argv[])
                 << "    fillSolids" << nl << "    {" << nl
                 << "        gap" << nl << "        {" << nl
                 << "            type        annulus;" << nl
-                << "            centre      (0 0 0);" << nl
-                << "            innerRadius " << p.firstRing - 0.5*dr << ";" << nl
-                << "            outerRadius " << p.lastRing + 0.5*dr << ";" << nl
-                << "            spacing     " << solids->d << ";" << nl
-                << "            rings       " << p.rings << ";" << nl
-                << "            perRing     " << p.perRing/S << ";" << nl;
-            if (sector)
+                << "            centre      (0 0 0);" << nl;
+            if (randomSolids)
             {
-                os  << "            angle       " << angle << ";" << nl;
+                // The centres from touching the bob to touching the cup;
+                // in the cup from the lattice's first to its last layer,
+                // clear of the packing under the bob
+                const scalar R = 0.5*solids->d;
+                os  << "            arrangement random;" << nl
+                    << "            innerRadius " << Ri + R << ";" << nl
+                    << "            outerRadius " << Ro - R << ";" << nl
+                    << "            count       " << p.count()/S << ";" << nl
+                    << "            minDistance "
+                    << vm::packingClearance*solids->d << ";" << nl
+                    << "            seed        " << solidsSeed << ";" << nl;
+                if (sector)
+                {
+                    os  << "            angle       " << angle << ";" << nl;
+                }
+                if (slab || cup)
+                {
+                    const scalar zEdge = cup ? 0.5*fillLength/p.layers : 0;
+                    os  << "            zMin        " << zEdge << ";" << nl
+                        << "            zMax        "
+                        << (cup ? fillLength - zEdge : depth) << ";" << nl;
+                }
             }
-            if (slab || cup)
+            else
             {
-                os  << "            zMin        0;" << nl
-                    << "            zMax        " << (cup ? fillLength : depth)
-                    << ";" << nl
-                    << "            layers      " << p.layers << ";" << nl;
+                os  << "            innerRadius " << p.firstRing - 0.5*dr << ";" << nl
+                    << "            outerRadius " << p.lastRing + 0.5*dr << ";" << nl
+                    << "            spacing     " << solids->d << ";" << nl
+                    << "            rings       " << p.rings << ";" << nl
+                    << "            perRing     " << p.perRing/S << ";" << nl;
+                if (sector)
+                {
+                    os  << "            angle       " << angle << ";" << nl;
+                }
+                if (slab || cup)
+                {
+                    os  << "            zMin        0;" << nl
+                        << "            zMax        " << (cup ? fillLength : depth)
+                        << ";" << nl
+                        << "            layers      " << p.layers << ";" << nl;
+                }
             }
             os  << "        }" << nl;
             if (cup)
@@ -659,10 +701,13 @@ int main(int argc, char *argv[])
         }
         if
         (
-            p.count() == 0 || p.closest < vm::packingClearance*d
+            p.count() == 0
+         || (!randomSolids && p.closest < vm::packingClearance*d)
          || std::abs(p.volumeFraction/phi - 1) > 0.01
         )
         {
+            // (random: the lattice's count, fillParticles says whether it
+            // fits at random)
             FatalIOErrorInFunction(dict)
                 << "Entry 'solidsMassFraction " << c << "' in dictionary "
                 << dict.name() << ": a volume fraction of " << phi
@@ -684,6 +729,12 @@ int main(int argc, char *argv[])
             << (sector ? ", in the sector" : "")
             << "), volume fraction " << p.volumeFraction
             << ", closest centres " << p.closest/d << " d" << nl;
+        if (randomSolids)
+        {
+            Info<< "Solids of the gap: that count at random (seed "
+                << solidsSeed << "), centres at least "
+                << vm::packingClearance << " d apart (fillParticles)" << nl;
+        }
         if (cup)
         {
             const vm::bottomPacking& b = solids.bottom;
