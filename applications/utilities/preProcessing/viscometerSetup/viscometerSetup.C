@@ -48,7 +48,8 @@ Description
         count) at random instead, at least 1.02 d apart and clear of the
         walls (packAnnulusRandomly through fillParticles): no rings and
         layers that lock into each other when the shear slides them into
-        line.  Under the bob the lattice stays.
+        line; in cupAndBob3D likewise under the bob (the lattice's count
+        over its span of radii and heights).
     The case dictionaries use it as
     \verbatim
         #include "viscometerGeometry"         // in constant/
@@ -550,21 +551,45 @@ int main(int argc, char *argv[])
                 const scalar dr = b.spacing;
                 const scalar dz =
                     b.layers > 1 ? b.layerSpacing() : b.spacing;
-                os  << "        bottom" << nl << "        {" << nl
-                    << "            type        annulus;" << nl
-                    << "            centre      (0 0 0);" << nl
-                    << "            innerRadius " << b.firstRing - 0.5*dr << ";" << nl
-                    << "            outerRadius " << b.lastRing + 0.5*dr << ";" << nl
-                    << "            spacing     " << b.spacing << ";" << nl
-                    << "            rings       " << b.rings << ";" << nl;
-                if (sector)
+                if (randomSolids)
                 {
-                    os  << "            angle       " << angle << ";" << nl;
+                    // The same count at random over the lattice's span
+                    os  << "        bottom" << nl << "        {" << nl
+                        << "            type        annulus;" << nl
+                        << "            centre      (0 0 0);" << nl
+                        << "            arrangement random;" << nl
+                        << "            innerRadius " << b.firstRing << ";" << nl
+                        << "            outerRadius " << b.lastRing << ";" << nl
+                        << "            count       " << b.count << ";" << nl
+                        << "            minDistance "
+                        << vm::packingClearance*solids->d << ";" << nl
+                        << "            seed        " << solidsSeed + 1 << ";" << nl;
+                    if (sector)
+                    {
+                        os  << "            angle       " << angle << ";" << nl;
+                    }
+                    os  << "            zMin        " << b.zFirst << ";" << nl
+                        << "            zMax        " << b.zLast << ";" << nl
+                        << "        }" << nl;
                 }
-                os  << "            zMin        " << b.zFirst - 0.5*dz << ";" << nl
-                    << "            zMax        " << b.zLast + 0.5*dz << ";" << nl
-                    << "            layers      " << b.layers << ";" << nl
-                    << "        }" << nl;
+                else
+                {
+                    os  << "        bottom" << nl << "        {" << nl
+                        << "            type        annulus;" << nl
+                        << "            centre      (0 0 0);" << nl
+                        << "            innerRadius " << b.firstRing - 0.5*dr << ";" << nl
+                        << "            outerRadius " << b.lastRing + 0.5*dr << ";" << nl
+                        << "            spacing     " << b.spacing << ";" << nl
+                        << "            rings       " << b.rings << ";" << nl;
+                    if (sector)
+                    {
+                        os  << "            angle       " << angle << ";" << nl;
+                    }
+                    os  << "            zMin        " << b.zFirst - 0.5*dz << ";" << nl
+                        << "            zMax        " << b.zLast + 0.5*dz << ";" << nl
+                        << "            layers      " << b.layers << ";" << nl
+                        << "        }" << nl;
+                }
             }
             os  << "    }" << nl;
         }
