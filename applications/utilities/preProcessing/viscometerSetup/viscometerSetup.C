@@ -118,60 +118,12 @@ Usage
 #include "viscometerSpec.H"
 #include "gapPacking.H"
 #include "bottomPacking.H"
+#include "geometryEntries.H"
 
 using namespace Foam;
+using namespace Foam::viscometerSetup;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-namespace
-{
-
-void writeVector(Ostream& os, const scalar x, const scalar y, const scalar z)
-{
-    os  << '(' << x << ' ' << y << ' ' << z << ')';
-}
-
-
-void writeCylinder
-(
-    Ostream& os,
-    const word& name,
-    const scalar radius,
-    const word& fluidSide,
-    const word& drive,
-    const word& material,
-    const scalar a0 = 0,
-    const scalar a1 = 0
-)
-{
-    os  << "        " << name << nl
-        << "        {" << nl
-        << "            type        cylinder;" << nl
-        << "            centre      (0 0 0);" << nl
-        << "            axis        (0 0 1);" << nl
-        << "            radius      " << radius << ";" << nl
-        << "            fluidSide   " << fluidSide << ";" << nl;
-    if (a1 > a0)
-    {
-        os  << "            extent      (" << a0 << ' ' << a1 << ");" << nl;
-    }
-    if (!material.empty())
-    {
-        os  << "            material    " << material << ";" << nl;
-    }
-    if (!drive.empty())
-    {
-        os  << "            motion" << nl
-            << "            {" << nl
-            << "                origin  (0 0 0);" << nl
-            << "                axis    (0 0 1);" << nl
-            << "                drive   " << drive << ";" << nl
-            << "            }" << nl;
-    }
-    os  << "        }" << nl;
-}
-
-} // End anonymous namespace
 
 
 int main(int argc, char *argv[])
@@ -419,28 +371,15 @@ int main(int argc, char *argv[])
             cup ? -fillBottom : 0.0, top
         );
         os  << "    }" << nl
-            << "    fill" << nl << "    {" << nl
-            << "        gap" << nl << "        {" << nl
-            << "            type        annulus;" << nl
-            << "            centre      (0 0 0);" << nl
-            << "            innerRadius " << Ri << ";" << nl
-            << "            outerRadius " << Ro << ";" << nl
-            << "            spacing     " << dx << ";" << nl;
-        if (sector)
-        {
-            os  << "            angle       " << angle << ";" << nl;
-        }
-        if (slab)
-        {
-            os  << "            zMin        0;" << nl
-                << "            zMax        " << depth << ";" << nl;
-        }
-        if (cup)
-        {
-            os  << "            zMin        0;" << nl
-                << "            zMax        " << fillLength << ";" << nl;
-        }
-        os  << "        }" << nl;
+            << "    fill" << nl << "    {" << nl;
+        annulusFill gap;
+        gap.innerRadius = Ri;
+        gap.outerRadius = Ro;
+        gap.spacing = dx;
+        gap.angle = sector ? angle : 0;
+        gap.hasZ = slab || cup;
+        gap.zMax = cup ? fillLength : depth;
+        writeAnnulusFill(os, "gap", gap);
         if (cup)
         {
             // Under the bob: the gap's rings continued towards the axis
@@ -448,20 +387,12 @@ int main(int argc, char *argv[])
                 max(label(1), label(std::round((Ro - Ri)/(dx*std::sqrt(3.0)/2))));
             const scalar dr = (Ro - Ri)/nGap;
             const label nIn = label(std::floor(Ri/dr + 1e-9));
-            os  << "        bottom" << nl << "        {" << nl
-                << "            type        annulus;" << nl
-                << "            centre      (0 0 0);" << nl
-                << "            innerRadius " << Ri - nIn*dr << ";" << nl
-                << "            outerRadius " << Ro << ";" << nl
-                << "            rings       " << nIn + nGap << ";" << nl
-                << "            spacing     " << dx << ";" << nl;
-            if (sector)
-            {
-                os  << "            angle       " << angle << ";" << nl;
-            }
-            os  << "            zMin        " << -fillBottom << ";" << nl
-                << "            zMax        0;" << nl
-                << "        }" << nl;
+            annulusFill bottom = gap;
+            bottom.innerRadius = Ri - nIn*dr;
+            bottom.rings = nIn + nGap;
+            bottom.zMin = -fillBottom;
+            bottom.zMax = 0;
+            writeAnnulusFill(os, "bottom", bottom);
         }
         os  << "    }" << nl;
         // (couplingProperties includes it: present also before the solids
@@ -496,100 +427,65 @@ int main(int argc, char *argv[])
                 cup ? -fillBottom : 0.0, top
             );
             os  << "    }" << nl
-                << "    fillSolids" << nl << "    {" << nl
-                << "        gap" << nl << "        {" << nl
-                << "            type        annulus;" << nl
-                << "            centre      (0 0 0);" << nl;
+                << "    fillSolids" << nl << "    {" << nl;
+            // At random: the centres from touching the bob to touching the
+            // cup; in the cup from the lattice's first to its last layer,
+            // clear of the packing under the bob
+            const scalar R = 0.5*solids->d;
+            annulusFill gap;
+            gap.angle = sector ? angle : 0;
+            gap.hasZ = slab || cup;
+            gap.zMax = cup ? fillLength : depth;
             if (randomSolids)
             {
-                // The centres from touching the bob to touching the cup;
-                // in the cup from the lattice's first to its last layer,
-                // clear of the packing under the bob
-                const scalar R = 0.5*solids->d;
-                os  << "            arrangement random;" << nl
-                    << "            innerRadius " << Ri + R << ";" << nl
-                    << "            outerRadius " << Ro - R << ";" << nl
-                    << "            count       " << p.count()/S << ";" << nl
-                    << "            minDistance "
-                    << vm::packingClearance*solids->d << ";" << nl
-                    << "            seed        " << solidsSeed << ";" << nl;
-                if (sector)
-                {
-                    os  << "            angle       " << angle << ";" << nl;
-                }
-                if (slab || cup)
-                {
-                    const scalar zEdge = cup ? 0.5*fillLength/p.layers : 0;
-                    os  << "            zMin        " << zEdge << ";" << nl
-                        << "            zMax        "
-                        << (cup ? fillLength - zEdge : depth) << ";" << nl;
-                }
+                const scalar zEdge = cup ? 0.5*fillLength/p.layers : 0;
+                gap.innerRadius = Ri + R;
+                gap.outerRadius = Ro - R;
+                gap.count = p.count()/S;
+                gap.minDistance = vm::packingClearance*solids->d;
+                gap.seed = solidsSeed;
+                gap.zMin = zEdge;
+                gap.zMax -= zEdge;
             }
             else
             {
-                os  << "            innerRadius " << p.firstRing - 0.5*dr << ";" << nl
-                    << "            outerRadius " << p.lastRing + 0.5*dr << ";" << nl
-                    << "            spacing     " << solids->d << ";" << nl
-                    << "            rings       " << p.rings << ";" << nl
-                    << "            perRing     " << p.perRing/S << ";" << nl;
-                if (sector)
-                {
-                    os  << "            angle       " << angle << ";" << nl;
-                }
-                if (slab || cup)
-                {
-                    os  << "            zMin        0;" << nl
-                        << "            zMax        " << (cup ? fillLength : depth)
-                        << ";" << nl
-                        << "            layers      " << p.layers << ";" << nl;
-                }
+                gap.innerRadius = p.firstRing - 0.5*dr;
+                gap.outerRadius = p.lastRing + 0.5*dr;
+                gap.spacing = solids->d;
+                gap.rings = p.rings;
+                gap.perRing = p.perRing/S;
+                gap.layers = p.layers;
             }
-            os  << "        }" << nl;
+            writeAnnulusFill(os, "gap", gap);
             if (cup)
             {
+                // Under the bob at random: the lattice's count over its
+                // span of radii and heights
                 const vm::bottomPacking& b = solids->bottom;
-                const scalar dr = b.spacing;
-                const scalar dz =
-                    b.layers > 1 ? b.layerSpacing() : b.spacing;
+                annulusFill bottom = gap;
                 if (randomSolids)
                 {
-                    // The same count at random over the lattice's span
-                    os  << "        bottom" << nl << "        {" << nl
-                        << "            type        annulus;" << nl
-                        << "            centre      (0 0 0);" << nl
-                        << "            arrangement random;" << nl
-                        << "            innerRadius " << b.firstRing << ";" << nl
-                        << "            outerRadius " << b.lastRing << ";" << nl
-                        << "            count       " << b.count << ";" << nl
-                        << "            minDistance "
-                        << vm::packingClearance*solids->d << ";" << nl
-                        << "            seed        " << solidsSeed + 1 << ";" << nl;
-                    if (sector)
-                    {
-                        os  << "            angle       " << angle << ";" << nl;
-                    }
-                    os  << "            zMin        " << b.zFirst << ";" << nl
-                        << "            zMax        " << b.zLast << ";" << nl
-                        << "        }" << nl;
+                    bottom.innerRadius = b.firstRing;
+                    bottom.outerRadius = b.lastRing;
+                    bottom.count = b.count;
+                    bottom.seed = solidsSeed + 1;
+                    bottom.zMin = b.zFirst;
+                    bottom.zMax = b.zLast;
                 }
                 else
                 {
-                    os  << "        bottom" << nl << "        {" << nl
-                        << "            type        annulus;" << nl
-                        << "            centre      (0 0 0);" << nl
-                        << "            innerRadius " << b.firstRing - 0.5*dr << ";" << nl
-                        << "            outerRadius " << b.lastRing + 0.5*dr << ";" << nl
-                        << "            spacing     " << b.spacing << ";" << nl
-                        << "            rings       " << b.rings << ";" << nl;
-                    if (sector)
-                    {
-                        os  << "            angle       " << angle << ";" << nl;
-                    }
-                    os  << "            zMin        " << b.zFirst - 0.5*dz << ";" << nl
-                        << "            zMax        " << b.zLast + 0.5*dz << ";" << nl
-                        << "            layers      " << b.layers << ";" << nl
-                        << "        }" << nl;
+                    const scalar dz =
+                        b.layers > 1 ? b.layerSpacing() : b.spacing;
+                    bottom.innerRadius = b.firstRing - 0.5*b.spacing;
+                    bottom.outerRadius = b.lastRing + 0.5*b.spacing;
+                    bottom.spacing = b.spacing;
+                    bottom.rings = b.rings;
+                    bottom.perRing = 0;
+                    bottom.layers = b.layers;
+                    bottom.zMin = b.zFirst - 0.5*dz;
+                    bottom.zMax = b.zLast + 0.5*dz;
                 }
+                writeAnnulusFill(os, "bottom", bottom);
             }
             os  << "    }" << nl;
         }
