@@ -163,14 +163,6 @@ class sphDemSolver
 
     // Private member functions
 
-        static domainBox readDomain(const dictionary& dict);
-
-        //- The domain's rotational periodicity (null: none)
-        static std::shared_ptr<const sectorPeriodicity> readSector
-        (
-            const dictionary& dict
-        );
-
         void readSets();
 
         void loadState();

@@ -77,13 +77,15 @@ Usage
 #include "inputChecks.H"
 #include "hdf5Checkpoint.H"
 #include "randomAnnulusPacking.H"
+#include "domainInput.H"
 #include "mathematicalConstants.H"
 
 using namespace Foam;
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
-//- What the fill needs of the domain (constant/sphDemProperties)
+//- What the fill needs of the domain (constant/sphDemProperties, read
+//  as the solver reads it)
 struct domainInfo
 {
     label dimension = 3;
@@ -91,8 +93,8 @@ struct domainInfo
     scalar zMin = 0;
     scalar zMax = 0;
 
-    //- Rotational periodicity's angle [deg], 0 for none
-    scalar sectorAngle = 0;
+    //- Rotational periodicity (null: none)
+    std::shared_ptr<const slurry::sectorPeriodicity> sector;
 };
 
 
@@ -265,17 +267,30 @@ void fillAnnulusRandom
     (
         region, "angle", SMALL, 360, 360, "sector angle [deg]"
     );
-    if (angleDeg < 360 && mag(angleDeg - domain.sectorAngle) > 1e-9*angleDeg)
+    g.angle = angleDeg*constant::mathematical::pi/180;
+    const slurry::sectorPeriodicity* sector = domain.sector.get();
+    if
+    (
+        angleDeg < 360
+     && (
+            !sector || mag(g.angle - sector->angle()) > 1e-9*g.angle
+         || sector->axis() != 2 || sector->origin().norm() > 0
+        )
+    )
     {
         FatalIOErrorInFunction(region)
             << "Entry 'angle' " << angleDeg << " in dictionary "
             << region.name() << ": a random packing of a sector needs the"
-            << " domain's rotationalPeriodicity of the same angle"
-            << " (constant/sphDemProperties has "
-            << (domain.sectorAngle > 0 ? name(domain.sectorAngle) : word("none"))
+            << " domain's rotationalPeriodicity of the same angle about the"
+            << " z axis through the origin (constant/sphDemProperties has "
+            << (
+                   sector
+                 ? name(sector->angle()*180/constant::mathematical::pi)
+                 + " deg about axis " + name(sector->axis())
+                 : word("none")
+               )
             << ")" << nl << exit(FatalIOError);
     }
-    g.angle = angleDeg*constant::mathematical::pi/180;
     g.zMin = g.zMax = c.z();
     if (domain.dimension == 3)
     {
@@ -586,20 +601,13 @@ int main(int argc, char *argv[])
             )
         );
         domain.dimension = props.getOrDefault<label>("dimension", 3);
-        if (const dictionary* box = props.findDict("domain"))
+        if (props.found("domain"))
         {
-            const wordList periodic =
-                box->getOrDefault<wordList>("periodic", wordList());
-            domain.periodicZ = periodic.found("z");
-            if (domain.periodicZ)
-            {
-                domain.zMin = box->get<vector>("min").z();
-                domain.zMax = box->get<vector>("max").z();
-            }
-            if (const dictionary* rot = box->findDict("rotationalPeriodicity"))
-            {
-                domain.sectorAngle = rot->get<scalar>("angle");
-            }
+            const slurry::domainBox box = slurry::readDomain(props);
+            domain.periodicZ = box.periodic(2);
+            domain.zMin = box.min().z();
+            domain.zMax = box.max().z();
+            domain.sector = slurry::readSector(props);
         }
     }
     const dictionary& setsDict =
