@@ -46,6 +46,8 @@ Usage
 #include "sphDemSolver.H"
 #include "wall.H"
 #include "rheologyModel.H"
+#include "dragModel.H"
+#include "functionObject.H"
 
 using namespace Foam;
 
@@ -89,6 +91,10 @@ int main(int argc, char *argv[])
                 << flatOutput(slurry::wall::dictionaryConstructorTablePtr_->sortedToc()) << nl
                 << "rheologyModel (constant/rheologyProperties): "
                 << flatOutput(slurry::rheologyModel::dictionaryConstructorTablePtr_->sortedToc()) << nl
+                << "dragModel (constant/couplingProperties): "
+                << flatOutput(slurry::dragModel::dictionaryConstructorTablePtr_->sortedToc()) << nl
+                << "functionObject (functions in system/controlDict): "
+                << flatOutput(functionObject::dictionaryConstructorTablePtr_->sortedToc()) << nl
                 << "kernel (constant/sphProperties): wendlandC2 wendlandC4 cubicSpline" << nl
                 << "viscousTerm (constant/sphProperties): monaghanCleary morris" << nl;
             return 0;

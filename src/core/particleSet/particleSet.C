@@ -41,9 +41,9 @@ Foam::slurry::particleSet::particleSet(const std::string& name, std::size_t n)
     name_(name),
     size_(n)
 {
-    add<vec3>("position", outputAndRestart, vec3::Zero());
-    add<vec3>("velocity", outputAndRestart, vec3::Zero());
-    add<std::int64_t>("id", outputAndRestart, -1);
+    add(fields::position, outputAndRestart, vec3::Zero());
+    add(fields::velocity, outputAndRestart, vec3::Zero());
+    add(fields::id, outputAndRestart, std::int64_t(-1));
 }
 
 
@@ -143,7 +143,12 @@ Foam::slurry::particleFieldBase& Foam::slurry::particleSet::add
 
 void Foam::slurry::particleSet::remove(const std::string& name)
 {
-    if (name == "position" || name == "velocity" || name == "id")
+    if
+    (
+        name == fields::position.name
+     || name == fields::velocity.name
+     || name == fields::id.name
+    )
     {
         throw std::invalid_argument
         (

@@ -34,6 +34,7 @@ SourceFiles
 #define slurry_particleSet_H
 
 #include "particleField.H"
+#include "particleFields.H"
 
 #include <stdexcept>
 
@@ -105,21 +106,40 @@ public:
         template<class T>
         const particleField<T>& get(const std::string& name) const;
 
+        //- Field by its key (particleFields.H)
+        template<class T>
+        particleField<T>& get(const fieldKey<T>& key)
+        {
+            return get<T>(key.name);
+        }
+
+        template<class T>
+        const particleField<T>& get(const fieldKey<T>& key) const
+        {
+            return get<T>(key.name);
+        }
+
+        template<class T>
+        bool found(const fieldKey<T>& key) const
+        {
+            return found(key.name);
+        }
+
         //- Shortcuts for the standard fields
-        vec3* position() { return get<vec3>("position").begin(); }
-        vec3* velocity() { return get<vec3>("velocity").begin(); }
-        std::int64_t* id() { return get<std::int64_t>("id").begin(); }
+        vec3* position() { return get(fields::position).begin(); }
+        vec3* velocity() { return get(fields::velocity).begin(); }
+        std::int64_t* id() { return get(fields::id).begin(); }
         const vec3* position() const
         {
-            return get<vec3>("position").begin();
+            return get(fields::position).begin();
         }
         const vec3* velocity() const
         {
-            return get<vec3>("velocity").begin();
+            return get(fields::velocity).begin();
         }
         const std::int64_t* id() const
         {
-            return get<std::int64_t>("id").begin();
+            return get(fields::id).begin();
         }
 
         //- Names of all fields
@@ -136,6 +156,18 @@ public:
             unsigned flags = outputAndRestart,
             const T& initial = T()
         );
+
+        //- Register the field of a key (or return the existing one)
+        template<class T>
+        particleField<T>& add
+        (
+            const fieldKey<T>& key,
+            unsigned flags = outputAndRestart,
+            const typename fieldKey<T>::valueType& initial = T()
+        )
+        {
+            return add<T>(key.name, flags, initial);
+        }
 
         //- Register a field of a kind and component count known only at
         //  run time (reading checkpoints); returns the field

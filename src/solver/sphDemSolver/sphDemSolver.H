@@ -65,6 +65,10 @@ Usage
 
 SourceFiles
     sphDemSolver.C
+    sphDemSolverState.C
+    sphDemSolverChecks.C
+    sphDemSolverTimeStep.C
+    sphDemSolverIO.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -73,7 +77,7 @@ SourceFiles
 
 #include "particleModel.H"
 #include "sectorPeriodicity.H"
-#include "viscometerControl.H"
+#include "particleSystem.H"
 #include "sphDemCoupling.H"
 #include "vtkParticleWriter.H"
 #include "hdf5Checkpoint.H"
@@ -122,15 +126,13 @@ class sphDemSolver
 
         std::vector<std::unique_ptr<particleSet>> sets_;
 
-        //- The same sets, for the viscometer's torque split
-        std::vector<const particleSet*> setPointers_;
-
         PtrList<particleModel> models_;
 
         PtrList<vtkParticleWriter> writers_;
 
-        //- The viscometer's speed schedule (if constant/viscometerProperties)
-        std::unique_ptr<viscometerControl> viscometer_;
+        //- The sets and models on the run's registry, for function
+        //  objects
+        particleSystem system_;
 
         //- SPH-DEM coupling (if constant/couplingProperties asks for one)
         std::unique_ptr<sphDemCoupling> coupling_;
@@ -163,7 +165,29 @@ class sphDemSolver
 
     // Private member functions
 
+        static double secondsSince(const clock::time_point t0);
+
+        //- "(x y z)" to 10 digits
+        static std::string str(const vec3& v);
+
+        //- sphDemProperties' controls and controlDict's time-step entries
+        void readControls();
+
         void readSets();
+
+        //- The coupling of constant/couplingProperties, if any, told to
+        //  the models through the context; the solids step first
+        void readCoupling();
+
+        //- Print the effective set-up
+        void writeSetUp() const;
+
+        //- Copy the sets and the models' state as the last good state
+        void keepLastGood();
+
+        //- The step's deltaT: adjustable, or the fixed one checked
+        //  against the models' limits at the first step
+        void setDeltaT();
 
         void loadState();
 
@@ -210,6 +234,11 @@ public:
         void operator=(const sphDemSolver&) = delete;
 
 
+    //- Destructor: ends and removes the function objects, which refer to
+    //  the particle system
+    ~sphDemSolver();
+
+
     // Access
 
         const domainBox& domain() const { return domain_; }
@@ -219,8 +248,16 @@ public:
 
     // Evolution
 
-        //- True while the end time is not reached
-        bool run() const { return runTime_.run(); }
+        //- True while the end time is not reached (re-reading modified
+        //  dictionaries; Time::run() would also execute the function
+        //  objects, which evolve() executes after each step)
+        bool run() const
+        {
+            runTime_.readModifiedObjects();
+            return
+                runTime_.value()
+              < runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+        }
 
         //- Advance one step (and write if it is a write time)
         void evolve();

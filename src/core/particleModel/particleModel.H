@@ -35,8 +35,7 @@ SourceFiles
 #ifndef slurry_particleModel_H
 #define slurry_particleModel_H
 
-#include "particleSet.H"
-#include "domainBox.H"
+#include "solverContext.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -47,26 +46,8 @@ SourceFiles
 
 namespace Foam
 {
-
-class Time;
-
 namespace slurry
 {
-
-class sectorPeriodicity;
-
-//- What every model may see of the solver
-struct solverContext
-{
-    const Time& runTime;
-    const domainBox& domain;
-    vec3 gravity;
-
-    //- Rotational periodicity of the domain that every set shares (the
-    //  domain's 'rotationalPeriodicity' entry; null: none)
-    std::shared_ptr<const sectorPeriodicity> sector;
-};
-
 
 /*---------------------------------------------------------------------------*\
                         Class particleModel Declaration

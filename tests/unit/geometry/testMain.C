@@ -1,0 +1,1 @@
+#include "slurryTestMain.H"
