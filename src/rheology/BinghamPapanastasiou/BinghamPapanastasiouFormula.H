@@ -23,6 +23,7 @@ SourceFiles
 #ifndef slurry_BinghamPapanastasiouFormula_H
 #define slurry_BinghamPapanastasiouFormula_H
 
+#include "rheologyCoeffs.H"
 #include "viscosityLimits.H"
 
 namespace Foam
@@ -44,15 +45,31 @@ struct BinghamPapanastasiouCoeffs
 };
 
 
-//- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
-inline double BinghamPapanastasiouViscosity
-(
-    const BinghamPapanastasiouCoeffs& c,
-    double gammaDot
-)
+//- The Bingham-Papanastasiou law for formulaRheology
+struct BinghamPapanastasiouFormula
+:
+    decreasingRegularisation
 {
-    return c.muP + c.tauY*papanastasiouFactor(c.m, gammaDot);
-}
+    static constexpr formulaCoeffs<BinghamPapanastasiouCoeffs, 3> entries
+    {{
+        {
+            "muP", &BinghamPapanastasiouCoeffs::muP, coeffRange::positive,
+            "plastic viscosity [Pa s]", "[Pa s]"
+        },
+        rheologyCoeff::yieldStress(&BinghamPapanastasiouCoeffs::tauY),
+        rheologyCoeff::papanastasiouExponent(&BinghamPapanastasiouCoeffs::m)
+    }};
+
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
+    static double viscosity
+    (
+        const BinghamPapanastasiouCoeffs& c,
+        const double gammaDot
+    )
+    {
+        return c.muP + c.tauY*papanastasiouFactor(c.m, gammaDot);
+    }
+};
 
 } // End namespace slurry
 } // End namespace Foam

@@ -19,11 +19,7 @@ Description
     therefore built in; gammaDotMin, muMin and muMax are optional extras
     (viscosityLimits.H), all off by default.
 
-    Reference:
-    \verbatim
-        Papanastasiou, T. C. (1987). Flows of materials with yield.
-        Journal of Rheology, 31(5), 385-404.
-    \endverbatim
+    Reference: Papanastasiou (1987), cited in full in viscosityLimits.H.
 
 Usage
     In constant/rheologyProperties:
@@ -43,21 +39,19 @@ Usage
         muP         | plastic viscosity [Pa s], > 0      | yes      |
         tauY        | yield stress [Pa], >= 0            | yes      |
         m           | regularisation exponent [s], > 0   | yes      |
-        gammaDotMin | shear-rate floor [1/s], >= 0       | no       | 0
-        muMin       | lower viscosity clamp [Pa s], >= 0 | no       | 0
-        muMax       | upper viscosity clamp [Pa s], > 0  | no       | none
     \endtable
+    Regularisation entries (rheologyModel) off by default.
 
 SourceFiles
     BinghamPapanastasiouFormula.H
-    BinghamPapanastasiouRheology.C
+    BinghamPapanastasiouRheology.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurry_rheologyModels_BinghamPapanastasiou_H
 #define slurry_rheologyModels_BinghamPapanastasiou_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "BinghamPapanastasiouFormula.H"
 
 namespace Foam
@@ -67,53 +61,9 @@ namespace slurry
 namespace rheologyModels
 {
 
-/*---------------------------------------------------------------------------*\
-                    Class BinghamPapanastasiou Declaration
-\*---------------------------------------------------------------------------*/
-
-class BinghamPapanastasiou final
-:
-    public rheologyModel
-{
-    // Private data
-
-        BinghamPapanastasiouCoeffs coeffs_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("BinghamPapanastasiou");
-
-
-    // Constructors
-
-        //- Construct from the contents of rheologyProperties
-        explicit BinghamPapanastasiou(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const BinghamPapanastasiouCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
-        double viscosity(const double gammaDot) const override;
-
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The Bingham-Papanastasiou model: formulaRheology of its formula
+typedef formulaRheology<BinghamPapanastasiouFormula>
+    BinghamPapanastasiou;
 
 } // End namespace rheologyModels
 } // End namespace slurry

@@ -21,6 +21,9 @@ SourceFiles
 #ifndef slurry_CarreauYasudaFormula_H
 #define slurry_CarreauYasudaFormula_H
 
+#include "rheologyCoeffs.H"
+#include "viscosityLimits.H"
+
 #include <cmath>
 
 namespace Foam
@@ -48,18 +51,47 @@ struct CarreauYasudaCoeffs
 };
 
 
-//- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
-inline double CarreauYasudaViscosity
-(
-    const CarreauYasudaCoeffs& c,
-    double gammaDot
-)
+//- The Carreau-Yasuda law for formulaRheology
+struct CarreauYasudaFormula
+:
+    decreasingRegularisation
 {
-    return
-        c.muInf
-      + (c.mu0 - c.muInf)
-       *std::pow(1 + std::pow(c.lambda*gammaDot, c.a), (c.n - 1)/c.a);
-}
+    static constexpr formulaCoeffs<CarreauYasudaCoeffs, 5> entries
+    {{
+        rheologyCoeff::zeroShearViscosity(&CarreauYasudaCoeffs::mu0),
+        rheologyCoeff::infiniteShearViscosity(&CarreauYasudaCoeffs::muInf),
+        rheologyCoeff::timeConstant(&CarreauYasudaCoeffs::lambda),
+        {
+            "n", &CarreauYasudaCoeffs::n, coeffRange::positive,
+            "power-law index [-]", "[-]"
+        },
+        {
+            "a", &CarreauYasudaCoeffs::a, coeffRange::positive,
+            "transition exponent [-]", "[-]", nullptr, 2
+        }
+    }};
+
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
+    static double viscosity(const CarreauYasudaCoeffs& c, const double gammaDot)
+    {
+        return
+            c.muInf
+          + (c.mu0 - c.muInf)
+           *std::pow(1 + std::pow(c.lambda*gammaDot, c.a), (c.n - 1)/c.a);
+    }
+
+    //- Grows without limit for n > 1, unless mu0 = muInf (a constant)
+    static bool unboundedAbove(const CarreauYasudaCoeffs& c)
+    {
+        return c.n > 1 && c.mu0 != c.muInf;
+    }
+
+    static constexpr const char* whyUnbounded[2] =
+    {
+        powerLawRegularisation::whyUnbounded[0],
+        powerLawRegularisation::whyUnbounded[0]
+    };
+};
 
 } // End namespace slurry
 } // End namespace Foam

@@ -51,22 +51,21 @@ Usage
         lambda      | time constant [s], > 0               | yes      |
         n           | power-law index [-], > 0             | yes      |
         a           | transition exponent [-], > 0         | no       | 2
-        gammaDotMin | shear-rate floor [1/s], >= 0         | no       | 0
-        muMin       | lower viscosity clamp [Pa s], >= 0   | no       | 0
-        muMax       | upper viscosity clamp [Pa s], > 0    | (2)      | none
     \endtable
-    (1) In [0, mu0].  (2) Required if n > 1 (and mu0 > muInf).
+    (1) In [0, mu0].
+    Regularisation entries (rheologyModel) off by default; muMax is
+    required if n > 1 (and mu0 > muInf).
 
 SourceFiles
     CarreauYasudaFormula.H
-    CarreauYasudaRheology.C
+    CarreauYasudaRheology.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurry_rheologyModels_CarreauYasuda_H
 #define slurry_rheologyModels_CarreauYasuda_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "CarreauYasudaFormula.H"
 
 namespace Foam
@@ -76,56 +75,8 @@ namespace slurry
 namespace rheologyModels
 {
 
-/*---------------------------------------------------------------------------*\
-                        Class CarreauYasuda Declaration
-\*---------------------------------------------------------------------------*/
-
-class CarreauYasuda final
-:
-    public rheologyModel
-{
-    // Private data
-
-        CarreauYasudaCoeffs coeffs_;
-
-        //- Whether a took its default
-        bool aDefault_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("CarreauYasuda");
-
-
-    // Constructors
-
-        //- Construct from the contents of rheologyProperties
-        explicit CarreauYasuda(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const CarreauYasudaCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
-        double viscosity(const double gammaDot) const override;
-
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The CarreauYasuda model: formulaRheology of CarreauYasudaFormula
+typedef formulaRheology<CarreauYasudaFormula> CarreauYasuda;
 
 } // End namespace rheologyModels
 } // End namespace slurry

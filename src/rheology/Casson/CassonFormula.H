@@ -23,6 +23,7 @@ SourceFiles
 #ifndef slurry_CassonFormula_H
 #define slurry_CassonFormula_H
 
+#include "rheologyCoeffs.H"
 #include "viscosityLimits.H"
 
 #include <cmath>
@@ -46,14 +47,30 @@ struct CassonCoeffs
 };
 
 
-//- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
-inline double CassonViscosity(const CassonCoeffs& c, double gammaDot)
+//- The regularised Casson law for formulaRheology
+struct CassonFormula
+:
+    decreasingRegularisation
 {
-    const double s =
-        std::sqrt(c.tauY*papanastasiouFactor(c.m, gammaDot))
-      + std::sqrt(c.muC);
-    return s*s;
-}
+    static constexpr formulaCoeffs<CassonCoeffs, 3> entries
+    {{
+        rheologyCoeff::yieldStress(&CassonCoeffs::tauY),
+        {
+            "muC", &CassonCoeffs::muC, coeffRange::positive,
+            "Casson viscosity [Pa s]", "[Pa s]"
+        },
+        rheologyCoeff::papanastasiouExponent(&CassonCoeffs::m)
+    }};
+
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
+    static double viscosity(const CassonCoeffs& c, const double gammaDot)
+    {
+        const double s =
+            std::sqrt(c.tauY*papanastasiouFactor(c.m, gammaDot))
+          + std::sqrt(c.muC);
+        return s*s;
+    }
+};
 
 } // End namespace slurry
 } // End namespace Foam

@@ -48,21 +48,19 @@ Usage
         tauY        | yield stress [Pa], >= 0            | yes      |
         muC         | Casson viscosity [Pa s], > 0       | yes      |
         m           | regularisation exponent [s], > 0   | yes      |
-        gammaDotMin | shear-rate floor [1/s], >= 0       | no       | 0
-        muMin       | lower viscosity clamp [Pa s], >= 0 | no       | 0
-        muMax       | upper viscosity clamp [Pa s], > 0  | no       | none
     \endtable
+    Regularisation entries (rheologyModel) off by default.
 
 SourceFiles
     CassonFormula.H
-    CassonRheology.C
+    CassonRheology.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurry_rheologyModels_Casson_H
 #define slurry_rheologyModels_Casson_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "CassonFormula.H"
 
 namespace Foam
@@ -72,53 +70,8 @@ namespace slurry
 namespace rheologyModels
 {
 
-/*---------------------------------------------------------------------------*\
-                           Class Casson Declaration
-\*---------------------------------------------------------------------------*/
-
-class Casson final
-:
-    public rheologyModel
-{
-    // Private data
-
-        CassonCoeffs coeffs_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("Casson");
-
-
-    // Constructors
-
-        //- Construct from the contents of rheologyProperties
-        explicit Casson(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const CassonCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
-        double viscosity(const double gammaDot) const override;
-
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The Casson model: formulaRheology of CassonFormula
+typedef formulaRheology<CassonFormula> Casson;
 
 } // End namespace rheologyModels
 } // End namespace slurry

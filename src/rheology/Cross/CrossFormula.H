@@ -21,6 +21,9 @@ SourceFiles
 #ifndef slurry_CrossFormula_H
 #define slurry_CrossFormula_H
 
+#include "rheologyCoeffs.H"
+#include "viscosityLimits.H"
+
 #include <cmath>
 
 namespace Foam
@@ -45,11 +48,30 @@ struct CrossCoeffs
 };
 
 
-//- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
-inline double CrossViscosity(const CrossCoeffs& c, double gammaDot)
+//- The Cross law for formulaRheology
+struct CrossFormula
+:
+    decreasingRegularisation
 {
-    return c.muInf + (c.mu0 - c.muInf)/(1 + std::pow(c.lambda*gammaDot, c.m));
-}
+    static constexpr formulaCoeffs<CrossCoeffs, 4> entries
+    {{
+        rheologyCoeff::zeroShearViscosity(&CrossCoeffs::mu0),
+        rheologyCoeff::infiniteShearViscosity(&CrossCoeffs::muInf),
+        rheologyCoeff::timeConstant(&CrossCoeffs::lambda),
+        {
+            "m", &CrossCoeffs::m, coeffRange::positive,
+            "rate exponent [-]", "[-]"
+        }
+    }};
+
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
+    static double viscosity(const CrossCoeffs& c, const double gammaDot)
+    {
+        return
+            c.muInf
+          + (c.mu0 - c.muInf)/(1 + std::pow(c.lambda*gammaDot, c.m));
+    }
+};
 
 } // End namespace slurry
 } // End namespace Foam

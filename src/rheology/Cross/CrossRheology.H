@@ -45,22 +45,20 @@ Usage
         muInf       | infinite-shear viscosity [Pa s] (1)  | yes      |
         lambda      | time constant [s], > 0               | yes      |
         m           | rate exponent [-], > 0               | yes      |
-        gammaDotMin | shear-rate floor [1/s], >= 0         | no       | 0
-        muMin       | lower viscosity clamp [Pa s], >= 0   | no       | 0
-        muMax       | upper viscosity clamp [Pa s], > 0    | no       | none
     \endtable
     (1) In [0, mu0].
+    Regularisation entries (rheologyModel) off by default.
 
 SourceFiles
     CrossFormula.H
-    CrossRheology.C
+    CrossRheology.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurry_rheologyModels_Cross_H
 #define slurry_rheologyModels_Cross_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "CrossFormula.H"
 
 namespace Foam
@@ -70,53 +68,8 @@ namespace slurry
 namespace rheologyModels
 {
 
-/*---------------------------------------------------------------------------*\
-                            Class Cross Declaration
-\*---------------------------------------------------------------------------*/
-
-class Cross final
-:
-    public rheologyModel
-{
-    // Private data
-
-        CrossCoeffs coeffs_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("Cross");
-
-
-    // Constructors
-
-        //- Construct from the contents of rheologyProperties
-        explicit Cross(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const CrossCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
-        double viscosity(const double gammaDot) const override;
-
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The Cross model: formulaRheology of CrossFormula
+typedef formulaRheology<CrossFormula> Cross;
 
 } // End namespace rheologyModels
 } // End namespace slurry

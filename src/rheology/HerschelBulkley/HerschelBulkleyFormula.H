@@ -23,6 +23,7 @@ SourceFiles
 #ifndef slurry_HerschelBulkleyFormula_H
 #define slurry_HerschelBulkleyFormula_H
 
+#include "rheologyCoeffs.H"
 #include "viscosityLimits.H"
 
 #include <cmath>
@@ -49,17 +50,31 @@ struct HerschelBulkleyCoeffs
 };
 
 
-//- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s], unlimited
-inline double HerschelBulkleyViscosity
-(
-    const HerschelBulkleyCoeffs& c,
-    double gammaDot
-)
+//- The Herschel-Bulkley-Papanastasiou law for formulaRheology
+struct HerschelBulkleyFormula
+:
+    powerLawRegularisation
 {
-    return
-        c.tauY*papanastasiouFactor(c.m, gammaDot)
-      + c.K*std::pow(gammaDot, c.n - 1);
-}
+    static constexpr formulaCoeffs<HerschelBulkleyCoeffs, 4> entries
+    {{
+        rheologyCoeff::yieldStress(&HerschelBulkleyCoeffs::tauY),
+        rheologyCoeff::consistencyIndex(&HerschelBulkleyCoeffs::K),
+        rheologyCoeff::behaviourIndex(&HerschelBulkleyCoeffs::n),
+        rheologyCoeff::papanastasiouExponent(&HerschelBulkleyCoeffs::m)
+    }};
+
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s], unlimited
+    static double viscosity
+    (
+        const HerschelBulkleyCoeffs& c,
+        const double gammaDot
+    )
+    {
+        return
+            c.tauY*papanastasiouFactor(c.m, gammaDot)
+          + c.K*std::pow(gammaDot, c.n - 1);
+    }
+};
 
 } // End namespace slurry
 } // End namespace Foam

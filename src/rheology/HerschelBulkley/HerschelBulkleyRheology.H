@@ -27,10 +27,8 @@ Description
     \verbatim
         Herschel, W. H., & Bulkley, R. (1926). Konsistenzmessungen von
         Gummi-Benzolloesungen. Kolloid-Zeitschrift, 39(4), 291-300.
-
-        Papanastasiou, T. C. (1987). Flows of materials with yield.
-        Journal of Rheology, 31(5), 385-404.
     \endverbatim
+    and Papanastasiou (1987), cited in full in viscosityLimits.H.
 
 Usage
     In constant/rheologyProperties:
@@ -53,23 +51,20 @@ Usage
         K           | consistency index [Pa s^n], > 0    | yes      |
         n           | flow behaviour index [-], > 0      | yes      |
         m           | regularisation exponent [s], > 0   | yes      |
-        gammaDotMin | shear-rate floor [1/s], >= 0       | no       | (1)
-        muMin       | lower viscosity clamp [Pa s], >= 0 | no       | 0
-        muMax       | upper viscosity clamp [Pa s], > 0  | (2)      | none
     \endtable
-    (1) 1e-3 if n < 1 and muMax is not given, else 0.
-    (2) Required if n > 1.
+    and gammaDotMin, muMin, muMax (rheologyModel) with their defaults as
+    for powerLaw.
 
 SourceFiles
     HerschelBulkleyFormula.H
-    HerschelBulkleyRheology.C
+    HerschelBulkleyRheology.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurry_rheologyModels_HerschelBulkley_H
 #define slurry_rheologyModels_HerschelBulkley_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "HerschelBulkleyFormula.H"
 
 namespace Foam
@@ -79,53 +74,8 @@ namespace slurry
 namespace rheologyModels
 {
 
-/*---------------------------------------------------------------------------*\
-                       Class HerschelBulkley Declaration
-\*---------------------------------------------------------------------------*/
-
-class HerschelBulkley final
-:
-    public rheologyModel
-{
-    // Private data
-
-        HerschelBulkleyCoeffs coeffs_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("HerschelBulkley");
-
-
-    // Constructors
-
-        //- Construct from the contents of rheologyProperties
-        explicit HerschelBulkley(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const HerschelBulkleyCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
-        double viscosity(const double gammaDot) const override;
-
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The HerschelBulkley model: formulaRheology of HerschelBulkleyFormula
+typedef formulaRheology<HerschelBulkleyFormula> HerschelBulkley;
 
 } // End namespace rheologyModels
 } // End namespace slurry

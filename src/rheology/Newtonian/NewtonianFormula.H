@@ -16,6 +16,8 @@ SourceFiles
 #ifndef slurry_NewtonianFormula_H
 #define slurry_NewtonianFormula_H
 
+#include "formulaCoeff.H"
+
 namespace Foam
 {
 namespace slurry
@@ -29,11 +31,25 @@ struct NewtonianCoeffs
 };
 
 
-//- Dynamic viscosity [Pa s]: independent of the shear rate
-inline double NewtonianViscosity(const NewtonianCoeffs& c, double)
+//- The Newtonian law for formulaRheology
+struct NewtonianFormula
 {
-    return c.mu;
-}
+    static constexpr bool regularised = false;
+
+    static constexpr formulaCoeffs<NewtonianCoeffs, 1> entries
+    {{
+        {
+            "mu", &NewtonianCoeffs::mu, coeffRange::positive,
+            "dynamic viscosity [Pa s]", "[Pa s]"
+        }
+    }};
+
+    //- Dynamic viscosity [Pa s]: independent of the shear rate
+    static double viscosity(const NewtonianCoeffs& c, const double)
+    {
+        return c.mu;
+    }
+};
 
 } // End namespace slurry
 } // End namespace Foam

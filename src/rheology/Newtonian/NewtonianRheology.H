@@ -14,13 +14,8 @@ Description
     solver skips the shear-rate pass.  No regularisation entries (the
     viscosity is bounded by itself: maxViscosity = mu).
 
-    Reference:
-    \verbatim
-        Chen, W., Glowinski, D., & Wheeler, C. (2020). Modelling mineral
-        slurries using coupled discrete element method and smoothed
-        particle hydrodynamics. Powder Technology.
-        doi:10.1016/j.powtec.2020.02.011
-    \endverbatim
+    Reference: Chen, Glowinski & Wheeler (2020), cited in full in
+    concentrationTable.
 
 Usage
     In constant/rheologyProperties:
@@ -40,14 +35,14 @@ Usage
 
 SourceFiles
     NewtonianFormula.H
-    NewtonianRheology.C
+    NewtonianRheology.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurry_rheologyModels_Newtonian_H
 #define slurry_rheologyModels_Newtonian_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "NewtonianFormula.H"
 
 namespace Foam
@@ -57,62 +52,8 @@ namespace slurry
 namespace rheologyModels
 {
 
-/*---------------------------------------------------------------------------*\
-                          Class Newtonian Declaration
-\*---------------------------------------------------------------------------*/
-
-class Newtonian final
-:
-    public rheologyModel
-{
-    // Private data
-
-        NewtonianCoeffs coeffs_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("Newtonian");
-
-
-    // Constructors
-
-        //- Construct from the contents of rheologyProperties
-        explicit Newtonian(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const NewtonianCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
-        double viscosity(const double gammaDot) const override
-        {
-            return NewtonianViscosity(coeffs_, gammaDot);
-        }
-
-        //- mu[i] = mu for i < n; gammaDot is not read (may be nullptr)
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
-
-        bool isNewtonian() const override
-        {
-            return true;
-        }
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The Newtonian model: formulaRheology of NewtonianFormula
+typedef formulaRheology<NewtonianFormula> Newtonian;
 
 } // End namespace rheologyModels
 } // End namespace slurry

@@ -19,7 +19,8 @@ Description
     \f[
         K = K_i^{1-t} K_{i+1}^{\,t}
     \f]
-    The viscosity is then powerLawViscosity with these coefficients.
+    The viscosity is then powerLawFormula::viscosity with these
+    coefficients.
 
 See also
     Foam::slurry::rheologyModels::concentrationTable
@@ -94,6 +95,20 @@ inline powerLawCoeffs interpolatePowerLawCoeffs
 
     return powerLawCoeffs{K, a.n + t*(b.n - a.n)};
 }
+
+
+//- The concentration table for formulaRheology: the power law at the
+//  interpolated K(c), n(c), which the model reads itself
+struct concentrationTableFormula
+:
+    powerLawFormula
+{
+    static constexpr const char* whyUnbounded[2] =
+    {
+        "n(c) > 1, the viscosity grows without limit with the shear rate",
+        "n(c) < 1 and gammaDotMin = 0, the viscosity is infinite at rest"
+    };
+};
 
 } // End namespace slurry
 } // End namespace Foam

@@ -11,9 +11,15 @@
 #include "List.H"
 
 #include <cmath>
-#include <limits>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+defineTemplateTypeNameAndDebugWithName
+(
+    Foam::slurry::formulaRheology<Foam::slurry::concentrationTableFormula>,
+    "concentrationTable",
+    0
+);
 
 namespace Foam
 {
@@ -21,7 +27,6 @@ namespace slurry
 {
 namespace rheologyModels
 {
-    defineTypeNameAndDebug(concentrationTable, 0);
     addToRunTimeSelectionTable(rheologyModel, concentrationTable, dictionary);
 }
 }
@@ -94,12 +99,11 @@ Foam::slurry::rheologyModels::concentrationTable::concentrationTable
     const dictionary& dict
 )
 :
-    rheologyModel(),
+    formulaRheology<concentrationTableFormula>(),
     table_(),
     concentration_(0),
     logK_(false),
-    interpolationDefault_(true),
-    coeffs_{0, 1}
+    interpolationDefault_(true)
 {
     const dictionary& c = coeffsDict(dict, typeName);
     input::checkEntries
@@ -138,65 +142,11 @@ Foam::slurry::rheologyModels::concentrationTable::concentrationTable
         table_.data(), table_.size(), concentration_, logK_
     );
 
-    readLimits(c, coeffs_.n < 1);
-
-    const double sup =
-        coeffs_.n <= 1
-      ? powerLawViscosity(coeffs_, limits_.gammaDotMin)
-      : std::numeric_limits<double>::infinity();
-
-    setMaxViscosity
-    (
-        c,
-        sup,
-        coeffs_.n > 1
-      ? "n(c) > 1, the viscosity grows without limit with the shear rate"
-      : "n(c) < 1 and gammaDotMin = 0, the viscosity is infinite at rest"
-    );
+    setLimits(c);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-double Foam::slurry::rheologyModels::concentrationTable::viscosity
-(
-    const double gammaDot
-) const
-{
-    const powerLawCoeffs& c = coeffs_;
-    return regularisedViscosity
-    (
-        limits_,
-        [&c](double g) { return powerLawViscosity(c, g); },
-        gammaDot
-    );
-}
-
-
-void Foam::slurry::rheologyModels::concentrationTable::correct
-(
-    const double* gammaDot,
-    double* mu,
-    const std::size_t n
-) const
-{
-    const powerLawCoeffs c = coeffs_;
-    const viscosityLimits lim = limits_;
-    sweepViscosity
-    (
-        [c, lim](double g)
-        {
-            return regularisedViscosity
-            (
-                lim,
-                [&c](double x) { return powerLawViscosity(c, x); },
-                g
-            );
-        },
-        gammaDot, mu, n
-    );
-}
-
 
 void Foam::slurry::rheologyModels::concentrationTable::writeInfo
 (

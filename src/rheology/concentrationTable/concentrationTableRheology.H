@@ -92,7 +92,7 @@ SourceFiles
 #ifndef slurry_rheologyModels_concentrationTable_H
 #define slurry_rheologyModels_concentrationTable_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "concentrationTableFormula.H"
 
 #include <vector>
@@ -110,7 +110,7 @@ namespace rheologyModels
 
 class concentrationTable final
 :
-    public rheologyModel
+    public formulaRheology<concentrationTableFormula>
 {
     // Private data
 
@@ -126,9 +126,6 @@ class concentrationTable final
         //- Whether 'interpolation' took its default
         bool interpolationDefault_;
 
-        //- The interpolated power law
-        powerLawCoeffs coeffs_;
-
 
     // Private member functions
 
@@ -138,10 +135,6 @@ class concentrationTable final
 
 public:
 
-    //- Runtime type information
-    TypeName("concentrationTable");
-
-
     // Constructors
 
         //- Construct from the contents of rheologyProperties
@@ -150,26 +143,11 @@ public:
 
     // Member functions
 
-        //- The interpolated power-law coefficients
-        const powerLawCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
         //- The solids mass concentration [-]
         double concentration() const
         {
             return concentration_;
         }
-
-        double viscosity(const double gammaDot) const override;
-
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
 
         void writeInfo(Ostream& os) const override;
 };

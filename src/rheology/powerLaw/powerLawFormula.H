@@ -22,6 +22,9 @@ SourceFiles
 #ifndef slurry_powerLawFormula_H
 #define slurry_powerLawFormula_H
 
+#include "rheologyCoeffs.H"
+#include "viscosityLimits.H"
+
 #include <cmath>
 
 namespace Foam
@@ -40,11 +43,23 @@ struct powerLawCoeffs
 };
 
 
-//- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s], unregularised
-inline double powerLawViscosity(const powerLawCoeffs& c, double gammaDot)
+//- The power law for formulaRheology
+struct powerLawFormula
+:
+    powerLawRegularisation
 {
-    return c.K*std::pow(gammaDot, c.n - 1);
-}
+    static constexpr formulaCoeffs<powerLawCoeffs, 2> entries
+    {{
+        rheologyCoeff::consistencyIndex(&powerLawCoeffs::K),
+        rheologyCoeff::behaviourIndex(&powerLawCoeffs::n)
+    }};
+
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s], unregularised
+    static double viscosity(const powerLawCoeffs& c, const double gammaDot)
+    {
+        return c.K*std::pow(gammaDot, c.n - 1);
+    }
+};
 
 } // End namespace slurry
 } // End namespace Foam

@@ -21,13 +21,8 @@ Description
     maxViscosity = K 1e-3^(n-1).  For n > 1 the viscosity grows without
     bound with the shear rate and muMax is required.
 
-    Reference:
-    \verbatim
-        Chen, W., Glowinski, D., & Wheeler, C. (2020). Modelling mineral
-        slurries using coupled discrete element method and smoothed
-        particle hydrodynamics. Powder Technology.
-        doi:10.1016/j.powtec.2020.02.011
-    \endverbatim
+    Reference: Chen, Glowinski & Wheeler (2020), cited in full in
+    concentrationTable.
 
 Usage
     In constant/rheologyProperties:
@@ -50,23 +45,21 @@ Usage
         Property    | Description                        | Required | Default
         K           | consistency index [Pa s^n], > 0    | yes      |
         n           | flow behaviour index [-], > 0      | yes      |
-        gammaDotMin | shear-rate floor [1/s], >= 0       | no       | (1)
-        muMin       | lower viscosity clamp [Pa s], >= 0 | no       | 0
-        muMax       | upper viscosity clamp [Pa s], > 0  | (2)      | none
     \endtable
-    (1) 1e-3 if n < 1 and muMax is not given, else 0.
-    (2) Required if n > 1.
+    and the regularisation entries of rheologyModel: gammaDotMin defaults
+    to 1e-3 if n < 1 and muMax is not given, else 0; muMax is required if
+    n > 1.
 
 SourceFiles
     powerLawFormula.H
-    powerLawRheology.C
+    powerLawRheology.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurry_rheologyModels_powerLaw_H
 #define slurry_rheologyModels_powerLaw_H
 
-#include "rheologyModel.H"
+#include "formulaRheology.H"
 #include "powerLawFormula.H"
 
 namespace Foam
@@ -76,53 +69,8 @@ namespace slurry
 namespace rheologyModels
 {
 
-/*---------------------------------------------------------------------------*\
-                          Class powerLaw Declaration
-\*---------------------------------------------------------------------------*/
-
-class powerLaw final
-:
-    public rheologyModel
-{
-    // Private data
-
-        powerLawCoeffs coeffs_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("powerLaw");
-
-
-    // Constructors
-
-        //- Construct from the contents of rheologyProperties
-        explicit powerLaw(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const powerLawCoeffs& coeffs() const
-        {
-            return coeffs_;
-        }
-
-        double viscosity(const double gammaDot) const override;
-
-        void correct
-        (
-            const double* gammaDot,
-            double* mu,
-            const std::size_t n
-        ) const override;
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The powerLaw model: formulaRheology of powerLawFormula
+typedef formulaRheology<powerLawFormula> powerLaw;
 
 } // End namespace rheologyModels
 } // End namespace slurry

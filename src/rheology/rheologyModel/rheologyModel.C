@@ -3,13 +3,12 @@
 \*---------------------------------------------------------------------------*/
 
 #include "rheologyModel.H"
+#include "formulaCoeffsIO.H"
 #include "inputChecks.H"
 #include "error.H"
 #include "IOstreams.H"
 
 #include <cmath>
-#include <cstring>
-#include <string>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -142,37 +141,6 @@ void Foam::slurry::rheologyModel::writeLimits(Ostream& os) const
     writeCoeff(os, "muMin", limits_.muMin, "[Pa s]", muMinDefault_);
     writeCoeff(os, "muMax", limits_.muMax, "[Pa s]", muMaxDefault_);
     writeCoeff(os, "maxViscosity", maxViscosity_, "[Pa s]");
-}
-
-
-void Foam::slurry::rheologyModel::writeCoeff
-(
-    Ostream& os,
-    const char* key,
-    const double value,
-    const char* unit,
-    const bool isDefault
-)
-{
-    const std::size_t width = 16;
-    const std::size_t len = std::strlen(key);
-    const std::string pad(len < width ? width - len : 1, ' ');
-
-    os  << "    " << key << pad.c_str();
-    if (std::isinf(value))
-    {
-        os  << "none";
-    }
-    else
-    {
-        os  << value;
-    }
-    os  << ' ' << unit;
-    if (isDefault)
-    {
-        os  << " (default)";
-    }
-    os  << nl;
 }
 
 

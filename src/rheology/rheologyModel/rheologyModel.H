@@ -26,12 +26,15 @@ Description
     unknown model keyword stops with the list of valid keywords.
 
     Each model has three layers:
-      -# an inline formula on a POD coefficient struct (<model>Formula.H,
-         no OpenFOAM types), e.g. powerLawViscosity(powerLawCoeffs, gammaDot);
+      -# an inline formula struct (<model>Formula.H, no OpenFOAM types):
+         its viscosity on a POD coefficient struct, e.g.
+         powerLawFormula::viscosity(powerLawCoeffs, gammaDot), its
+         coefficient entries and the shape of the law;
       -# the batch correct(gammaDot, mu, n) over raw arrays: an OpenMP loop
          with the formula inlined, one virtual call per sweep;
-      -# this OpenFOAM shell: run-time selection, reading and checking the
-         dictionary, viscosity() at one point, maxViscosity(), writeInfo().
+      -# the OpenFOAM shell formulaRheology<Formula>, shared by every model:
+         reading and checking the dictionary, viscosity() at one point,
+         maxViscosity(), writeInfo(); and this base: run-time selection.
 
     Regularisation (every model but Newtonian): a shear-rate floor
     gammaDotMin and a viscosity clamp muMin/muMax, see viscosityLimits.H.
@@ -66,6 +69,7 @@ Usage
     (gammaDotMin, muMin, muMax: not for Newtonian.)
 
 See also
+    Foam::slurry::formulaRheology
     Foam::slurry::viscosityLimits
 
 SourceFiles
@@ -162,16 +166,6 @@ protected:
 
         //- Print gammaDotMin, muMin, muMax and maxViscosity
         void writeLimits(Ostream& os) const;
-
-        //- Print one coefficient: name, value, unit, "(default)" marker
-        static void writeCoeff
-        (
-            Ostream& os,
-            const char* key,
-            const double value,
-            const char* unit,
-            const bool isDefault = false
-        );
 
 
 public:

@@ -4,6 +4,7 @@
 
 #include "rheologyModel.H"
 #include "inputChecks.H"
+#include "lookupConstructor.H"
 #include "error.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
@@ -18,20 +19,13 @@ Foam::autoPtr<Foam::slurry::rheologyModel> Foam::slurry::rheologyModel::New
 
     const word modelType(dict.get<word>("rheologyModel", keyType::LITERAL));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
+    return autoPtr<rheologyModel>
+    (
+        lookupConstructor
         (
-            dict,
-            "rheologyModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<rheologyModel>(cstrIter()(dict));
+            dict, "rheologyModel", modelType, *dictionaryConstructorTablePtr_
+        )(dict)
+    );
 }
 
 

@@ -28,6 +28,10 @@ Description
     as \f$ \dot\gamma \to 0 \f$; it is evaluated without cancellation near
     0 and is exactly m at 0.
 
+    Also here: the two shapes of law that formulaRheology regularises
+    (powerLawRegularisation, decreasingRegularisation): whether the law is
+    infinite at rest, whether it grows without limit, and why.
+
     Reference:
     \verbatim
         Papanastasiou, T. C. (1987). Flows of materials with yield.
@@ -116,6 +120,63 @@ inline double papanastasiouFactor(double m, double gammaDot)
     }
     return -std::expm1(-x)/gammaDot;
 }
+
+
+/*---------------------------------------------------------------------------*\
+                 Struct powerLawRegularisation Declaration
+\*---------------------------------------------------------------------------*/
+
+//- How formulaRheology regularises a law with a power-law term
+//  K gammaDot^(n-1): infinite at rest for n < 1, growing without limit
+//  for n > 1 (decreasing otherwise)
+struct powerLawRegularisation
+{
+    static constexpr bool regularised = true;
+
+    template<class Coeffs>
+    static bool singularAtRest(const Coeffs& c)
+    {
+        return c.n < 1;
+    }
+
+    template<class Coeffs>
+    static bool unboundedAbove(const Coeffs& c)
+    {
+        return c.n > 1;
+    }
+
+    static constexpr const char* whyUnbounded[2] =
+    {
+        "n > 1, the viscosity grows without limit with the shear rate",
+        "n < 1 and gammaDotMin = 0, the viscosity is infinite at rest"
+    };
+};
+
+
+/*---------------------------------------------------------------------------*\
+                 Struct decreasingRegularisation Declaration
+\*---------------------------------------------------------------------------*/
+
+//- How formulaRheology regularises a law that is finite at rest and
+//  decreases with the shear rate (its supremum is at the floor)
+struct decreasingRegularisation
+{
+    static constexpr bool regularised = true;
+
+    template<class Coeffs>
+    static bool singularAtRest(const Coeffs&)
+    {
+        return false;
+    }
+
+    template<class Coeffs>
+    static bool unboundedAbove(const Coeffs&)
+    {
+        return false;
+    }
+
+    static constexpr const char* whyUnbounded[2] = {"never", "never"};
+};
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

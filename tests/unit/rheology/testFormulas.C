@@ -82,14 +82,17 @@ TEST(rheologyFormulas, limitsClampAndPassNaN)
 TEST(rheologyFormulas, powerLawAndBinghamClosedForm)
 {
     const powerLawCoeffs p{2.5, 0.4};
-    EXPECT_REL(powerLawViscosity(p, 10), 2.5*std::pow(10.0, -0.6), 1e-15);
-    EXPECT_EQ(powerLawViscosity(powerLawCoeffs{3, 1}, 0), 3);
-
-    const BinghamPapanastasiouCoeffs b{0.02, 5, 50};
-    EXPECT_EQ(BinghamPapanastasiouViscosity(b, 0), 0.02 + 5*50);
     EXPECT_REL
     (
-        BinghamPapanastasiouViscosity(b, 2),
+        powerLawFormula::viscosity(p, 10), 2.5*std::pow(10.0, -0.6), 1e-15
+    );
+    EXPECT_EQ(powerLawFormula::viscosity(powerLawCoeffs{3, 1}, 0), 3);
+
+    const BinghamPapanastasiouCoeffs b{0.02, 5, 50};
+    EXPECT_EQ(BinghamPapanastasiouFormula::viscosity(b, 0), 0.02 + 5*50);
+    EXPECT_REL
+    (
+        BinghamPapanastasiouFormula::viscosity(b, 2),
         0.02 + 5*(1 - std::exp(-100.0))/2,
         1e-14
     );
