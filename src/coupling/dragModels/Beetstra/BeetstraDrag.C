@@ -3,41 +3,14 @@
 \*---------------------------------------------------------------------------*/
 
 #include "BeetstraDrag.H"
-#include "addToRunTimeSelectionTable.H"
-#include "IOstreams.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-namespace Foam
-{
-namespace slurry
-{
-namespace dragModels
-{
-    defineTypeNameAndDebug(Beetstra, 0);
-    addToRunTimeSelectionTable(dragModel, Beetstra, dictionary);
-}
-}
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::slurry::dragModels::Beetstra::Beetstra(const dictionary& dict)
-:
-    formulaDragModel<BeetstraFormula>()
-{
-    coeffsDict(dict, typeName, wordList());
-}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::slurry::dragModels::Beetstra::writeInfo(Ostream& os) const
-{
-    os  << "    dragModel       " << type()
-        << " (Beetstra, van der Hoef & Kuipers 2007)" << nl;
-}
+makeFormulaDragModel
+(
+    Beetstra,
+    "Beetstra, van der Hoef & Kuipers 2007"
+)
 
 
 // ************************************************************************* //

@@ -44,7 +44,7 @@ Usage
 
 SourceFiles
     BeetstraDragFormula.H
-    BeetstraDrag.C
+    BeetstraDrag.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
@@ -61,33 +61,8 @@ namespace slurry
 namespace dragModels
 {
 
-/*---------------------------------------------------------------------------*\
-                          Class Beetstra Declaration
-\*---------------------------------------------------------------------------*/
-
-class Beetstra final
-:
-    public formulaDragModel<BeetstraFormula>
-{
-public:
-
-    //- Runtime type information
-    TypeName("Beetstra");
-
-
-    // Constructors
-
-        //- Construct from the contents of couplingProperties
-        explicit Beetstra(const dictionary& dict);
-
-
-    // Member functions
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The Beetstra drag law: formulaDragModel with BeetstraFormula
+typedef formulaDragModel<BeetstraFormula> Beetstra;
 
 } // End namespace dragModels
 } // End namespace slurry

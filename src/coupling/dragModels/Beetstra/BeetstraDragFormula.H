@@ -27,12 +27,7 @@ Description
     term is evaluated with numerator and denominator multiplied by
     Re^((1+4 phi)/2), so it is exactly 0 at Re = 0 (no 0 x infinity).
 
-    Reference:
-    \verbatim
-        Beetstra, R., van der Hoef, M. A., & Kuipers, J. A. M. (2007).
-        Drag force of intermediate Reynolds number flow past mono- and
-        bidisperse arrays of spheres. AIChE J. 53(2), 489-501.
-    \endverbatim
+    Reference: in BeetstraDrag.H.
 
 SourceFiles
     BeetstraDragFormula.H (inline only)
@@ -43,6 +38,7 @@ SourceFiles
 #define slurry_BeetstraDragFormula_H
 
 #include "dragLaw.H"
+#include "formulaCoeff.H"
 
 #include <cmath>
 
@@ -75,16 +71,20 @@ struct BeetstraFormula
 {
     double operator()
     (
-        const double d,
-        const double eps,
-        const double rhoF,
-        const double mu,
-        const double magUr
+        const double d, const double eps, const double rhoF,
+        const double mu, const double magUr
     ) const
     {
-        const double Re = dragLaw::superficialReynolds(d, eps, rhoF, mu, magUr);
-        return 3*dragLaw::pi*mu*d*eps*beetstraNormalisedDrag(1 - eps, Re);
+        return
+            3*dragLaw::pi*mu*d*eps
+           *beetstraNormalisedDrag
+            (
+                1 - eps,
+                dragLaw::superficialReynolds(d, eps, rhoF, mu, magUr)
+            );
     }
+
+    static constexpr formulaCoeffs<BeetstraFormula, 0> entries{};
 };
 
 } // End namespace slurry

@@ -58,7 +58,7 @@ Usage
 
 SourceFiles
     DiFeliceDragFormula.H
-    DiFeliceDrag.C
+    DiFeliceDrag.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
@@ -75,33 +75,8 @@ namespace slurry
 namespace dragModels
 {
 
-/*---------------------------------------------------------------------------*\
-                          Class DiFelice Declaration
-\*---------------------------------------------------------------------------*/
-
-class DiFelice final
-:
-    public formulaDragModel<DiFeliceFormula>
-{
-public:
-
-    //- Runtime type information
-    TypeName("DiFelice");
-
-
-    // Constructors
-
-        //- Construct from the contents of couplingProperties
-        explicit DiFelice(const dictionary& dict);
-
-
-    // Member functions
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The DiFelice drag law: formulaDragModel with DiFeliceFormula
+typedef formulaDragModel<DiFeliceFormula> DiFelice;
 
 } // End namespace dragModels
 } // End namespace slurry

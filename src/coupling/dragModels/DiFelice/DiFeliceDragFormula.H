@@ -27,12 +27,7 @@ Description
     23.04/24 of the Stokes coefficient 3 pi mu d at eps = 1).
     chi(Re <= 0) = 3.7 (its limit).
 
-    References:
-    \verbatim
-        Di Felice, R. (1994). The voidage function for fluid-particle
-        interaction systems. Int. J. Multiphase Flow 20(1), 153-159.
-        Dallavalle, J. M. (1948). Micromeritics. Pitman, New York.
-    \endverbatim
+    References: in DiFeliceDrag.H.
 
 SourceFiles
     DiFeliceDragFormula.H (inline only)
@@ -43,6 +38,7 @@ SourceFiles
 #define slurry_DiFeliceDragFormula_H
 
 #include "dragLaw.H"
+#include "formulaCoeff.H"
 
 #include <cmath>
 
@@ -76,11 +72,8 @@ struct DiFeliceFormula
 {
     double operator()
     (
-        const double d,
-        const double eps,
-        const double rhoF,
-        const double mu,
-        const double magUr
+        const double d, const double eps, const double rhoF,
+        const double mu, const double magUr
     ) const
     {
         const double Re = dragLaw::superficialReynolds(d, eps, rhoF, mu, magUr);
@@ -93,6 +86,8 @@ struct DiFeliceFormula
             0.5*rhoF*dragLaw::projectedArea(d)*s*s
            *std::pow(eps, 2 - diFeliceChi(Re));
     }
+
+    static constexpr formulaCoeffs<DiFeliceFormula, 0> entries{};
 };
 
 } // End namespace slurry

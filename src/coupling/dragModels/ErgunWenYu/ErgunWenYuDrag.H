@@ -55,7 +55,7 @@ Usage
 
 SourceFiles
     ErgunWenYuDragFormula.H
-    ErgunWenYuDrag.C
+    ErgunWenYuDrag.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
@@ -72,46 +72,8 @@ namespace slurry
 namespace dragModels
 {
 
-/*---------------------------------------------------------------------------*\
-                         Class ErgunWenYu Declaration
-\*---------------------------------------------------------------------------*/
-
-class ErgunWenYu final
-:
-    public formulaDragModel<ErgunWenYuFormula>
-{
-    // Private data
-
-
-        //- epsSwitch took its default (for writeInfo)
-        bool epsSwitchDefault_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("ErgunWenYu");
-
-
-    // Constructors
-
-        //- Construct from the contents of couplingProperties
-        explicit ErgunWenYu(const dictionary& dict);
-
-
-    // Member functions
-
-        //- The coefficients
-        const ErgunWenYuFormula& coeffs() const
-        {
-            return formula_;
-        }
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The ErgunWenYu drag law: formulaDragModel with ErgunWenYuFormula
+typedef formulaDragModel<ErgunWenYuFormula> ErgunWenYu;
 
 } // End namespace dragModels
 } // End namespace slurry

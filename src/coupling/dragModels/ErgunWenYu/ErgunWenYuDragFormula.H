@@ -29,15 +29,7 @@ Description
     15 % above the Wen-Yu one); the Ergun branch is meant for packed and
     dense regions only.  epsSwitch = 0.8 is Gidaspow's value.
 
-    References:
-    \verbatim
-        Gidaspow, D. (1994). Multiphase Flow and Fluidization. Academic
-        Press, San Diego.
-        Ergun, S. (1952). Fluid flow through packed columns. Chem. Eng.
-        Prog. 48, 89-94.
-        Wen, C. Y., & Yu, Y. H. (1966). Mechanics of fluidization. Chem.
-        Eng. Prog. Symp. Ser. 62, 100-111.
-    \endverbatim
+    References: in ErgunWenYuDrag.H.
 
 SourceFiles
     ErgunWenYuDragFormula.H (inline only)
@@ -48,6 +40,7 @@ SourceFiles
 #define slurry_ErgunWenYuDragFormula_H
 
 #include "dragLaw.H"
+#include "formulaCoeff.H"
 
 #include <cmath>
 
@@ -83,11 +76,8 @@ struct ErgunWenYuFormula
 
     double operator()
     (
-        const double d,
-        const double eps,
-        const double rhoF,
-        const double mu,
-        const double magUr
+        const double d, const double eps, const double rhoF,
+        const double mu, const double magUr
     ) const
     {
         if (eps < epsSwitch)
@@ -101,6 +91,14 @@ struct ErgunWenYuFormula
             0.5*rhoF*dragLaw::projectedArea(d)*std::pow(eps, -1.65)
            *wenYuCdMagUr(d, eps, rhoF, mu, magUr);
     }
+
+    static constexpr formulaCoeffs<ErgunWenYuFormula, 1> entries
+    {{
+        {
+            "epsSwitch", &ErgunWenYuFormula::epsSwitch, coeffRange::fraction,
+            "fluid fraction of the Ergun/Wen-Yu switch", "[-]", nullptr, 0.8
+        }
+    }};
 };
 
 } // End namespace slurry

@@ -30,7 +30,7 @@ Usage
 
 SourceFiles
     StokesDragFormula.H
-    StokesDrag.C
+    StokesDrag.C (registration)
 
 \*---------------------------------------------------------------------------*/
 
@@ -47,33 +47,8 @@ namespace slurry
 namespace dragModels
 {
 
-/*---------------------------------------------------------------------------*\
-                          Class Stokes Declaration
-\*---------------------------------------------------------------------------*/
-
-class Stokes final
-:
-    public formulaDragModel<StokesFormula>
-{
-public:
-
-    //- Runtime type information
-    TypeName("Stokes");
-
-
-    // Constructors
-
-        //- Construct from the contents of couplingProperties
-        explicit Stokes(const dictionary& dict);
-
-
-    // Member functions
-
-        void writeInfo(Ostream& os) const override;
-};
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+//- The Stokes drag law: formulaDragModel with StokesFormula
+typedef formulaDragModel<StokesFormula> Stokes;
 
 } // End namespace dragModels
 } // End namespace slurry

@@ -10,11 +10,7 @@ Description
     Exact for a sphere at Re -> 0 in an unbounded fluid; for tests and
     analytic checks (use it only for Re below about 0.1).
 
-    Reference:
-    \verbatim
-        Stokes, G. G. (1851). On the effect of the internal friction of
-        fluids on the motion of pendulums. Trans. Camb. Phil. Soc. 9, 8.
-    \endverbatim
+    Reference: in StokesDrag.H.
 
 SourceFiles
     StokesDragFormula.H (inline only)
@@ -25,6 +21,8 @@ SourceFiles
 #define slurry_StokesDragFormula_H
 
 #include "dragLaw.H"
+#include "formulaCoeff.H"
+
 
 namespace Foam
 {
@@ -36,15 +34,14 @@ struct StokesFormula
 {
     double operator()
     (
-        const double d,
-        const double,
-        const double,
-        const double mu,
-        const double
+        const double d, const double, const double,
+        const double mu, const double
     ) const
     {
         return 3*dragLaw::pi*mu*d;
     }
+
+    static constexpr formulaCoeffs<StokesFormula, 0> entries{};
 };
 
 } // End namespace slurry

@@ -9,8 +9,8 @@ Description
       - sphere geometry (projected area, volume) and the particle Reynolds
         number on the superficial slip;
       - dragSweepInputs, the raw per-particle arrays of a batch evaluation;
-      - sweepDragBeta / sweepDragForce, the OpenMP loops of every model's
-        batch methods, with the model's formula inlined.
+      - sweepDrag, the OpenMP loop of every model's batch methods, with
+        the model's formula inlined.
 
     Conventions (all drag laws, all call sites)
     -------------------------------------------
@@ -125,33 +125,41 @@ struct dragSweepInputs
 
 // * * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * * //
 
-//- beta[i] = f(d, eps, rhoF, mu, |u_r|) of particle i: the OpenMP loop of
-//  every dragModel::betaSweep
-template<class Formula>
-inline void sweepDragBeta
+//- The drag coefficient beta of particle i as the sweep's result
+inline void storeDrag
 (
-    const Formula& f,
-    const dragSweepInputs& in,
-    double* beta
+    double* beta,
+    const std::size_t i,
+    const double b,
+    const vec3&
 )
 {
-    const std::size_t n = in.n;
-    #pragma omp parallel for schedule(static) if (n > parallelThreshold)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        beta[i] = f(in.d[i], in.eps[i], in.rhoF[i], in.mu[i], in.ur[i].norm());
-    }
+    beta[i] = b;
 }
 
 
-//- F[i] = f(d, eps, rhoF, mu, |u_r|) u_r of particle i: the OpenMP loop of
-//  every dragModel::forceSweep
-template<class Formula>
-inline void sweepDragForce
+//- The drag force beta u_r of particle i as the sweep's result
+inline void storeDrag
+(
+    vec3* F,
+    const std::size_t i,
+    const double b,
+    const vec3& ur
+)
+{
+    F[i] = b*ur;
+}
+
+
+//- out[i] = f(d, eps, rhoF, mu, |u_r|) of particle i (out: double*, beta)
+//  or that times u_r (out: vec3*, the force): the OpenMP loop of every
+//  dragModel::betaSweep and forceSweep
+template<class Formula, class Result>
+inline void sweepDrag
 (
     const Formula& f,
     const dragSweepInputs& in,
-    vec3* F
+    Result* out
 )
 {
     const std::size_t n = in.n;
@@ -159,7 +167,10 @@ inline void sweepDragForce
     for (std::size_t i = 0; i < n; ++i)
     {
         const vec3& ur = in.ur[i];
-        F[i] = f(in.d[i], in.eps[i], in.rhoF[i], in.mu[i], ur.norm())*ur;
+        storeDrag
+        (
+            out, i, f(in.d[i], in.eps[i], in.rhoF[i], in.mu[i], ur.norm()), ur
+        );
     }
 }
 

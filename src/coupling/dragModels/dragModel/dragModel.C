@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <string>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -71,28 +70,6 @@ const Foam::dictionary& Foam::slurry::dragModel::coeffsDict
 }
 
 
-void Foam::slurry::dragModel::writeCoeff
-(
-    Ostream& os,
-    const char* key,
-    const double value,
-    const char* unit,
-    const bool isDefault
-)
-{
-    const std::size_t width = 16;
-    const std::size_t len = std::strlen(key);
-    const std::string pad(len < width ? width - len : 1, ' ');
-
-    os  << "    " << key << pad.c_str() << value << ' ' << unit;
-    if (isDefault)
-    {
-        os  << " (default)";
-    }
-    os  << nl;
-}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::slurry::dragModel::checkArguments
@@ -137,11 +114,8 @@ void Foam::slurry::dragModel::checkArguments
 
 double Foam::slurry::dragModel::beta
 (
-    const double d,
-    const double eps,
-    const double rhoF,
-    const double mu,
-    const double magUr
+    const double d, const double eps, const double rhoF,
+    const double mu, const double magUr
 ) const
 {
     checkArguments(d, eps, rhoF, mu, magUr);

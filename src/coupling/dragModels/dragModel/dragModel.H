@@ -45,12 +45,14 @@ Description
 
     Three layers, as in the rheology models:
       -# inline formulas on POD structs (<model>DragFormula.H, no OpenFOAM
-         types), e.g. DiFeliceFormula{}(d, eps, rhoF, mu, magUr);
+         types), e.g. DiFeliceFormula{}(d, eps, rhoF, mu, magUr), with
+         their keyword and coefficient entries;
       -# batch betaSweep / forceSweep over raw arrays (dragSweepInputs):
          an OpenMP loop with the formula inlined, one virtual call per
          sweep, no argument checks (checkSweepInputs for debugging);
-      -# this OpenFOAM shell: run-time selection, dictionary checks,
-         checked one-particle beta() and force(), writeInfo().
+      -# the OpenFOAM shell formulaDragModel<Formula>, shared by every law
+         (dictionary checks, writeInfo()), and this base: run-time
+         selection, checked one-particle beta() and force().
 
     New() reads only 'dragModel' and '<model>Coeffs' from the dictionary:
     the other entries of couplingProperties belong to the caller, who
@@ -117,16 +119,6 @@ protected:
             const dictionary& dict,
             const word& modelType,
             const wordList& valid
-        );
-
-        //- Print one coefficient: name, value, unit, "(default)" marker
-        static void writeCoeff
-        (
-            Ostream& os,
-            const char* key,
-            const double value,
-            const char* unit,
-            const bool isDefault = false
         );
 
 

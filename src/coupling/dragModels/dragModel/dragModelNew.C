@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dragModel.H"
+#include "lookupConstructor.H"
 #include "error.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
@@ -23,20 +24,13 @@ Foam::autoPtr<Foam::slurry::dragModel> Foam::slurry::dragModel::New
 
     const word modelType(dict.get<word>("dragModel", keyType::LITERAL));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
+    return autoPtr<dragModel>
+    (
+        lookupConstructor
         (
-            dict,
-            "dragModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<dragModel>(cstrIter()(dict));
+            dict, "dragModel", modelType, *dictionaryConstructorTablePtr_
+        )(dict)
+    );
 }
 
 

@@ -8,10 +8,15 @@ Description
     The shell every drag law shares: a dragModel whose drag coefficient,
     one particle or a sweep, is that of a plain formula struct (Formula:
     double operator()(d, eps, rhoF, mu, magUr), free of OpenFOAM), so a
-    leaf gives only its formula, its coefficients and its description.
+    law is its formula plus one line of registration,
+    makeFormulaDragModel(Model, description), which names the keyword Model,
+    the formula struct ModelFormula and the law in a few words (printed by
+    writeInfo).  The formula struct gives, besides operator(), its
+    coefficients (members of the struct) as formulaCoeff entries, read from
+    the optional '<model>Coeffs' dictionary and printed in that order.
 
 SourceFiles
-    (header only)
+    formulaDragModel.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -19,6 +24,10 @@ SourceFiles
 #define slurry_formulaDragModel_H
 
 #include "dragModel.H"
+#include "formulaCoeffsIO.H"
+#include "makeFormulaModel.H"
+
+#include <array>
 
 namespace Foam
 {
@@ -34,21 +43,38 @@ class formulaDragModel
 :
     public dragModel
 {
-protected:
+    // Private data
 
-    // Protected data
-
+        //- The formula and its coefficients
         Formula formula_;
+
+        //- Which entries took their default (for writeInfo)
+        std::array<bool, Formula::entries.size()> isDefault_;
 
 
 public:
 
+    //- Runtime type information (the model keyword, given by
+    //  makeFormulaDragModel)
+    TypeName("formulaDragModel");
+
+    //- The law in a few words, given by makeFormulaDragModel
+    static const char* const description;
+
+
     // Constructors
 
-        formulaDragModel() = default;
+        //- Construct from the contents of couplingProperties
+        explicit formulaDragModel(const dictionary& dict);
 
 
     // Member functions
+
+        //- The formula with its coefficients
+        const Formula& coeffs() const
+        {
+            return formula_;
+        }
 
         double betaNoCheck
         (
@@ -64,13 +90,15 @@ public:
 
         void betaSweep(const dragSweepInputs& in, double* beta) const override
         {
-            sweepDragBeta(formula_, in, beta);
+            sweepDrag(formula_, in, beta);
         }
 
         void forceSweep(const dragSweepInputs& in, vec3* F) const override
         {
-            sweepDragForce(formula_, in, F);
+            sweepDrag(formula_, in, F);
         }
+
+        void writeInfo(Ostream& os) const override;
 };
 
 
@@ -78,6 +106,30 @@ public:
 
 } // End namespace slurry
 } // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * Registration  * * * * * * * * * * * * * * //
+
+//- Define the keyword Model, the description and the debug switch of
+//  formulaDragModel<ModelFormula> and add it to the run-time selection table
+//  of dragModel (at global scope)
+#define makeFormulaDragModel(Model, Description)                               \
+                                                                               \
+    template<>                                                                 \
+    const char* const                                                          \
+    Foam::slurry::formulaDragModel<Foam::slurry::Model##Formula>::description  \
+        = Description;                                                         \
+                                                                               \
+    makeFormulaModel(dragModel, formulaDragModel, Model)
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "formulaDragModel.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #endif
 
