@@ -50,16 +50,6 @@ struct BinghamPapanastasiouFormula
 :
     decreasingRegularisation
 {
-    static constexpr formulaCoeffs<BinghamPapanastasiouCoeffs, 3> entries
-    {{
-        {
-            "muP", &BinghamPapanastasiouCoeffs::muP, coeffRange::positive,
-            "plastic viscosity [Pa s]", "[Pa s]"
-        },
-        rheologyCoeff::yieldStress(&BinghamPapanastasiouCoeffs::tauY),
-        rheologyCoeff::papanastasiouExponent(&BinghamPapanastasiouCoeffs::m)
-    }};
-
     //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
     static double viscosity
     (
@@ -69,6 +59,16 @@ struct BinghamPapanastasiouFormula
     {
         return c.muP + c.tauY*papanastasiouFactor(c.m, gammaDot);
     }
+
+    static constexpr formulaCoeffs<BinghamPapanastasiouCoeffs, 3> entries
+    {{
+        {
+            "muP", &BinghamPapanastasiouCoeffs::muP, coeffRange::positive,
+            "plastic viscosity [Pa s]", "[Pa s]"
+        },
+        rheologyCoeff::yieldStress(&BinghamPapanastasiouCoeffs::tauY),
+        rheologyCoeff::papanastasiouExponent(&BinghamPapanastasiouCoeffs::m)
+    }};
 };
 
 } // End namespace slurry

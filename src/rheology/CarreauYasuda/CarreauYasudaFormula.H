@@ -56,6 +56,15 @@ struct CarreauYasudaFormula
 :
     decreasingRegularisation
 {
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
+    static double viscosity(const CarreauYasudaCoeffs& c, const double gammaDot)
+    {
+        return
+            c.muInf
+          + (c.mu0 - c.muInf)
+           *std::pow(1 + std::pow(c.lambda*gammaDot, c.a), (c.n - 1)/c.a);
+    }
+
     static constexpr formulaCoeffs<CarreauYasudaCoeffs, 5> entries
     {{
         rheologyCoeff::zeroShearViscosity(&CarreauYasudaCoeffs::mu0),
@@ -70,15 +79,6 @@ struct CarreauYasudaFormula
             "transition exponent [-]", "[-]", nullptr, 2
         }
     }};
-
-    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
-    static double viscosity(const CarreauYasudaCoeffs& c, const double gammaDot)
-    {
-        return
-            c.muInf
-          + (c.mu0 - c.muInf)
-           *std::pow(1 + std::pow(c.lambda*gammaDot, c.a), (c.n - 1)/c.a);
-    }
 
     //- Grows without limit for n > 1, unless mu0 = muInf (a constant)
     static bool unboundedAbove(const CarreauYasudaCoeffs& c)

@@ -52,6 +52,15 @@ struct CassonFormula
 :
     decreasingRegularisation
 {
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
+    static double viscosity(const CassonCoeffs& c, const double gammaDot)
+    {
+        const double s =
+            std::sqrt(c.tauY*papanastasiouFactor(c.m, gammaDot))
+          + std::sqrt(c.muC);
+        return s*s;
+    }
+
     static constexpr formulaCoeffs<CassonCoeffs, 3> entries
     {{
         rheologyCoeff::yieldStress(&CassonCoeffs::tauY),
@@ -61,15 +70,6 @@ struct CassonFormula
         },
         rheologyCoeff::papanastasiouExponent(&CassonCoeffs::m)
     }};
-
-    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
-    static double viscosity(const CassonCoeffs& c, const double gammaDot)
-    {
-        const double s =
-            std::sqrt(c.tauY*papanastasiouFactor(c.m, gammaDot))
-          + std::sqrt(c.muC);
-        return s*s;
-    }
 };
 
 } // End namespace slurry

@@ -53,6 +53,14 @@ struct CrossFormula
 :
     decreasingRegularisation
 {
+    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
+    static double viscosity(const CrossCoeffs& c, const double gammaDot)
+    {
+        return
+            c.muInf
+          + (c.mu0 - c.muInf)/(1 + std::pow(c.lambda*gammaDot, c.m));
+    }
+
     static constexpr formulaCoeffs<CrossCoeffs, 4> entries
     {{
         rheologyCoeff::zeroShearViscosity(&CrossCoeffs::mu0),
@@ -63,14 +71,6 @@ struct CrossFormula
             "rate exponent [-]", "[-]"
         }
     }};
-
-    //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s]
-    static double viscosity(const CrossCoeffs& c, const double gammaDot)
-    {
-        return
-            c.muInf
-          + (c.mu0 - c.muInf)/(1 + std::pow(c.lambda*gammaDot, c.m));
-    }
 };
 
 } // End namespace slurry

@@ -55,14 +55,6 @@ struct HerschelBulkleyFormula
 :
     powerLawRegularisation
 {
-    static constexpr formulaCoeffs<HerschelBulkleyCoeffs, 4> entries
-    {{
-        rheologyCoeff::yieldStress(&HerschelBulkleyCoeffs::tauY),
-        rheologyCoeff::consistencyIndex(&HerschelBulkleyCoeffs::K),
-        rheologyCoeff::behaviourIndex(&HerschelBulkleyCoeffs::n),
-        rheologyCoeff::papanastasiouExponent(&HerschelBulkleyCoeffs::m)
-    }};
-
     //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s], unlimited
     static double viscosity
     (
@@ -74,6 +66,14 @@ struct HerschelBulkleyFormula
             c.tauY*papanastasiouFactor(c.m, gammaDot)
           + c.K*std::pow(gammaDot, c.n - 1);
     }
+
+    static constexpr formulaCoeffs<HerschelBulkleyCoeffs, 4> entries
+    {{
+        rheologyCoeff::yieldStress(&HerschelBulkleyCoeffs::tauY),
+        rheologyCoeff::consistencyIndex(&HerschelBulkleyCoeffs::K),
+        rheologyCoeff::behaviourIndex(&HerschelBulkleyCoeffs::n),
+        rheologyCoeff::papanastasiouExponent(&HerschelBulkleyCoeffs::m)
+    }};
 };
 
 } // End namespace slurry

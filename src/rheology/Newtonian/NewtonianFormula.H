@@ -34,6 +34,12 @@ struct NewtonianCoeffs
 //- The Newtonian law for formulaRheology
 struct NewtonianFormula
 {
+    //- Dynamic viscosity [Pa s]: independent of the shear rate
+    static double viscosity(const NewtonianCoeffs& c, const double)
+    {
+        return c.mu;
+    }
+
     static constexpr bool regularised = false;
 
     static constexpr formulaCoeffs<NewtonianCoeffs, 1> entries
@@ -43,12 +49,6 @@ struct NewtonianFormula
             "dynamic viscosity [Pa s]", "[Pa s]"
         }
     }};
-
-    //- Dynamic viscosity [Pa s]: independent of the shear rate
-    static double viscosity(const NewtonianCoeffs& c, const double)
-    {
-        return c.mu;
-    }
 };
 
 } // End namespace slurry

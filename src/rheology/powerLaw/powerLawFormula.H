@@ -48,17 +48,17 @@ struct powerLawFormula
 :
     powerLawRegularisation
 {
-    static constexpr formulaCoeffs<powerLawCoeffs, 2> entries
-    {{
-        rheologyCoeff::consistencyIndex(&powerLawCoeffs::K),
-        rheologyCoeff::behaviourIndex(&powerLawCoeffs::n)
-    }};
-
     //- Dynamic viscosity [Pa s] at shear rate gammaDot [1/s], unregularised
     static double viscosity(const powerLawCoeffs& c, const double gammaDot)
     {
         return c.K*std::pow(gammaDot, c.n - 1);
     }
+
+    static constexpr formulaCoeffs<powerLawCoeffs, 2> entries
+    {{
+        rheologyCoeff::consistencyIndex(&powerLawCoeffs::K),
+        rheologyCoeff::behaviourIndex(&powerLawCoeffs::n)
+    }};
 };
 
 } // End namespace slurry
