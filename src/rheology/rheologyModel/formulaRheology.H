@@ -27,6 +27,9 @@ Description
         whyUnbounded     the reasons printed when the viscosity is
                          unbounded: {growing, infinite at rest}
 
+    The last four usually come from the shape of the law, inherited from
+    powerLawRegularisation or decreasingRegularisation (viscosityLimits.H).
+
     The shell reads the '<model>Coeffs' dictionary (its entries, and
     gammaDotMin, muMin, muMax when regularised), sets maxViscosity and
     prints the set-up.
