@@ -184,7 +184,14 @@ Usage
 
 SourceFiles
     sph.C
+    sphCheck.C
+    sphIO.C
     sphSweeps.C
+
+See also
+    sphSettings, dummyWalls, sphNeighbourSearch, sphSectorImages,
+    shearRateEstimate, sphForcePass, viscousTerms::monaghanCleary,
+    viscousTerms::morris
 
 \*---------------------------------------------------------------------------*/
 
@@ -192,17 +199,16 @@ SourceFiles
 #define slurry_particleModels_sph_H
 
 #include "particleModel.H"
-#include "verletList.H"
-#include "sphKernels.H"
-#include "taitEquation.H"
+#include "sphSettings.H"
+#include "dummyWalls.H"
+#include "sphSectorImages.H"
+#include "sphNeighbourSearch.H"
+#include "shearRateEstimate.H"
+#include "minimumImage.H"
 #include "rheologyModel.H"
-#include "wall.H"
-#include "sectorPeriodicity.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
-#include "PtrList.H"
 
-#include <Eigen/Dense>
 #include <memory>
 
 namespace Foam
@@ -222,28 +228,11 @@ class sph
 {
 public:
 
-    enum class viscousForm { monaghanCleary, morris };
-
-    //- Velocity gradient of the shear rate (see 'shearRateCorrection')
-    enum class shearRateForm { none, kernelGradient, quadraticFit, cubicFit };
+    typedef sphSettings::viscousForm viscousForm;
+    typedef sphSettings::shearRateForm shearRateForm;
 
     //- Force and torque of the fluid on one wall
-    struct wallLoad
-    {
-        vec3 forcePressure = vec3::Zero();
-        vec3 forceViscous = vec3::Zero();
-        vec3 torquePressure = vec3::Zero();
-        vec3 torqueViscous = vec3::Zero();
-
-        wallLoad& operator+=(const wallLoad& o)
-        {
-            forcePressure += o.forcePressure;
-            forceViscous += o.forceViscous;
-            torquePressure += o.torquePressure;
-            torqueViscous += o.torqueViscous;
-            return *this;
-        }
-    };
+    typedef slurry::wallLoad wallLoad;
 
 
 private:
@@ -252,122 +241,22 @@ private:
 
         IOdictionary sphDict_;
         IOdictionary rheologyDict_;
-
-        kernels::kernelType kernel_;
-        int dim_;
-        scalar dx_;
-        scalar h_;
-        taitEquation eos_;
-        viscousForm viscous_;
-
-        //- Prefactor of the viscous sum: xi of monaghanCleary, or the
-        //  factor of morris (1 in the continuum limit)
-        scalar xi_;
-        word calibration_;
-
-        //- No-slip velocity of dummies: Morris pairwise extrapolation or
-        //  Adami's Shepard average
-        bool morrisWallVelocity_;
-        scalar betaMax_;
-        shearRateForm shearRateForm_;
-        scalar delta_;
-        scalar maxDensityVariation_;
-        scalar cfl_;
-        scalar viscousNumber_;
-        scalar forceNumber_;
-        scalar wallDepth_;
-        label loadInterval_;
-
-        //- Monaghan wall repulsion: range over dx (0: none), D over c0^2
-        scalar repulsionDistance_;
-        scalar repulsionStrength_;
-
-        //- Body force per unit mass of the liquid, added to gravity
-        vec3 bodyForce_;
-
-        //- Fresh start in hydrostatic equilibrium below a surface point
-        bool hydrostatic_;
-        vec3 surface_;
-
+        sphSettings settings_;
         autoPtr<rheologyModel> rheology_;
-        PtrList<wall> walls_;
 
 
-    // Dummy wall particles (structure of arrays)
+    // Walls, images, search
 
-        std::vector<vec3> wx0_;        //- reference positions
-        std::vector<vec3> wx_;         //- current positions
-        std::vector<vec3> wv_;         //- prescribed velocities
-        std::vector<vec3> wa_;         //- prescribed accelerations
-        std::vector<vec3> wvGhost_;    //- no-slip velocity 2 v_w - v_f
-        std::vector<scalar> wP_;
-        std::vector<scalar> wRho_;
-        std::vector<scalar> wMass_;
+        //- The walls and their dummy particles
+        dummyWalls dummies_;
 
-        //- p/rho^2 and m/rho of the fluid (with images) and the dummies,
-        //  per force evaluation (scratch of forcePass)
-        std::vector<double> pOverRho2_;
-        std::vector<double> mOverRho_;
-        std::vector<int> wWall_;       //- index of the wall
-        std::vector<wall::dummyLayout> layouts_;
-        std::vector<scalar> wDist_;    //- distance behind the wall (> 0)
+        //- Images of the fluid and dummies across the sector's seams
+        sphSectorImages images_;
 
-        //- Rigid motion of each wall at the evaluation time (the no-slip
-        //  extrapolation works on the velocity relative to it)
-        std::vector<wallMotion::pose> poses_;
+        //- Verlet list over [fluid | fluid images | dummies | dummy images]
+        std::unique_ptr<sphNeighbourSearch> search_;
 
-        //- Distance of every fluid particle to every wall [w*nF + a] (for
-        //  the Morris wall velocity and the wall repulsion)
-        std::vector<scalar> fluidWallDist_;
-
-        //- quadraticFit, cubicFit: the fit's shear rate midway to each
-        //  wall and its viscosity, the dummies' in the viscous term
-        //  [w*nF + a]
-        //  (empty otherwise)
-        std::vector<scalar> wallShearRate_;
-        std::vector<scalar> wallViscosity_;
-
-
-    // Rotational periodicity (optional): images of the fluid and dummy
-    // particles near the seams, made again at every search.  The search
-    // sees [fluid | fluid images | dummies | dummy images]; the dummy
-    // arrays above hold the dummies (wx0_.size() of them) then their
-    // images
-
-        //- The domain's (sphDemProperties) or, without one, this
-        //  dictionary's (an SPH set alone)
-        std::shared_ptr<const sectorPeriodicity> sector_;
-
-        //- Source (fluid index, then dummy index) and turn of each image
-        std::vector<std::uint32_t> imageSource_;
-        std::vector<int> imageTurn_;
-        std::size_t nFluidImages_;
-
-
-    // Neighbour search over fluid and dummies: a Verlet list with a skin,
-    // built on allX_ and kept while it holds (see search())
-
-        //- Skin over h, as read
-        scalar skinByH_;
-        std::unique_ptr<verletList> list_;
-
-        //- Positions of [fluid | fluid images | dummies | dummy images]
-        std::vector<vec3> allX_;
-
-        //- Particle ids at the build (a permutation forces a build)
-        std::vector<std::int64_t> listIds_;
-
-        //- Turn of each dummy of a moving wall into the sector
-        std::vector<int> wTurn_;
-
-        //- Build at the next search: a change the displacements do not
-        //  show (a particle or dummy wrapped into the sector, whose images
-        //  change; new dummies; a restart)
-        bool rebuild_;
-
-        //- Evaluations and time spent in the search (builds and checks)
-        label nSearches_;
-        double searchSeconds_;
+        shearRateEstimate shearRate_;
 
 
     // Scratch
@@ -378,6 +267,11 @@ private:
         //- Fluid data with the images appended (rotational periodicity)
         std::vector<vec3> vAll_;
         std::vector<scalar> rhoAll_, massAll_, pAll_, muAll_;
+
+        //- p/rho^2 and m/rho of the fluid (with images) and the dummies,
+        //  per force evaluation
+        std::vector<double> pOverRho2_;
+        std::vector<double> mOverRho_;
 
 
     // State
@@ -391,52 +285,34 @@ private:
 
     // Private member functions
 
-        void readSettings();
-        void makeWalls();
-
-        //- Dummy particles of every wall, continuing the fluid's packing
-        void makeDummies();
-
-        //- Dummy positions, velocities and accelerations at time t
-        void placeWalls(const scalar t);
-
-        //- The neighbour list for the fluid positions x: kept if it holds,
-        //  built again (with the images) otherwise
-        void search(const vec3* x);
-
-        //- Choose the images (to 2h + skin from the sector) and build the
-        //  list on their positions
-        void buildList(const vec3* x);
-
-        //- Positions and prescribed motion of the images from their
-        //  sources, and allX_, for the images of the last build
-        void placeImages(const vec3* x);
-
         //- Fluid particles and their images: the neighbour index below
         //  which a neighbour is fluid
         std::size_t nFluidAll() const
         {
-            return set_.size() + nFluidImages_;
+            return set_.size() + images_.nFluid();
         }
 
-        //- A fluid field with the values of the images appended (the
-        //  field itself without images)
-        const scalar* withImages
-        (
-            const scalar* f,
-            std::vector<scalar>& all
-        ) const;
+        //- The values of field name of the set, or null if it has none
+        template<class Type>
+        Type* optionalField(const word& name) const
+        {
+            return set_.found(name) ? set_.get<Type>(name).begin() : nullptr;
+        }
 
-        //- Velocities with the images' turned velocities appended
-        const vec3* withImages
-        (
-            const vec3* v,
-            std::vector<vec3>& all
-        ) const;
+        //- Gravity plus the liquid's body force (per unit mass)
+        vec3 gravity() const { return context_.gravity + settings_.bodyForce; }
 
-        //- Dummy images: the pressure, density and no-slip velocity of
-        //  their sources
-        void updateDummyImages();
+        //- Dummy positions, velocities and accelerations at time t
+        void placeWalls(const scalar t);
+
+        //- Particles on or beyond a seam come into the sector
+        void wrapIntoSector();
+
+        //- Masses of the particles without one, from their volumes
+        void setMasses();
+
+        //- Densities of a fresh start in hydrostatic equilibrium
+        void setHydrostaticDensity();
 
         //- Accelerations and density rates of the state (x, v, rho) at t
         void computeDerivatives
@@ -449,38 +325,50 @@ private:
         //- The sweeps for the selected kernel (sphSweeps.C)
         void evaluate(const vec3* v, const scalar* rho);
 
-        //- Lattice sums of the viscous operators for a pure shear field,
-        //  relative to the exact Laplacian (1 in the continuum limit):
-        //  first monaghanCleary with xi = 1, then morris
-        std::pair<scalar, scalar> latticeShearResponse() const;
-
-        template<template<int> class Kernel, int Dim>
-        std::pair<scalar, scalar> latticeShearResponse() const;
-
-        //- Isotropic response of the viscous sums, < 1 by the eta^2 term
-        scalar etaResponse() const;
-
-        template<template<int> class Kernel, int Dim>
-        scalar etaResponse() const;
-
-        void wallDistances(const scalar t);
-        template<class Kernel>
-        void wallPass(const Kernel& K, const vec3* v, const scalar* rho);
-
-        template<class Kernel>
-        void shearRatePass(const Kernel& K, const vec3* v, const scalar* rho);
-
-        template<class Kernel>
-        void forcePass(const Kernel& K, const vec3* v, const scalar* rho);
-
         template<template<int> class Kernel>
         void dispatch(const vec3* v, const scalar* rho);
 
+        template<class Kernel>
+        void sweeps(const Kernel& K, const vec3* v, const scalar* rho);
+
+        //- Pressure of the fluid and the dummies' extrapolated state
+        template<class Kernel>
+        void wallPass
+        (
+            const Kernel& K,
+            const minimumImage& separation,
+            const vec3* v,
+            const scalar* rho
+        );
+
+        template<class Kernel>
+        void shearRatePass
+        (
+            const Kernel& K,
+            const minimumImage& separation,
+            const vec3* v,
+            const scalar* rho
+        );
+
+        template<class Kernel>
+        void forcePass
+        (
+            const Kernel& K,
+            const minimumImage& separation,
+            const vec3* v,
+            const scalar* rho
+        );
+
+        //- p/rho^2 and m/rho of the nFA fluid particles (with images) and
+        //  the dummies
+        void pairTerms(const scalar* P, const scalar* rho, const scalar* m);
+
         void writeLoads(const scalar t);
 
-        //- Wall repulsion forces on the fluid particles (and their
-        //  reaction in the wall loads)
-        void repulsionPass(const scalar t);
+        //- The first failure of the density, speed or wall checks
+        std::string densityCheck() const;
+        std::string speedCheck() const;
+        std::string wallCheck() const;
 
 
 public:
@@ -506,16 +394,16 @@ public:
     // Member functions
 
         //- Smoothing length [m]
-        scalar h() const { return h_; }
+        scalar h() const { return settings_.h; }
 
         //- Loads of the last evaluation, one per wall
         const std::vector<wallLoad>& wallLoads() const { return loads_; }
 
-        const PtrList<wall>& walls() const { return walls_; }
+        const PtrList<wall>& walls() const { return dummies_.walls(); }
 
         //- The neighbour list of the last evaluation (over fluid, fluid
         //  images, dummies, dummy images)
-        const verletList& neighbours() const { return *list_; }
+        const verletList& neighbours() const { return search_->list(); }
 
         bool loadOnWall
         (
@@ -524,7 +412,7 @@ public:
             vec3& torque
         ) const override;
 
-        scalar cutoff() const override { return 2*h_; }
+        scalar cutoff() const override { return 2*settings_.h; }
         void start() override;
         scalar maxDeltaT() const override;
         void evolve(const scalar t, const scalar dt) override;

@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::wallLoad
+
+Description
+    Force and torque of the SPH fluid on one wall, pressure and viscous
+    parts apart.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurry_wallLoad_H
+#define slurry_wallLoad_H
+
+#include "particleField.H"
+
+namespace Foam
+{
+namespace slurry
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class wallLoad Declaration
+\*---------------------------------------------------------------------------*/
+
+struct wallLoad
+{
+    vec3 forcePressure = vec3::Zero();
+    vec3 forceViscous = vec3::Zero();
+    vec3 torquePressure = vec3::Zero();
+    vec3 torqueViscous = vec3::Zero();
+
+    wallLoad& operator+=(const wallLoad& o)
+    {
+        forcePressure += o.forcePressure;
+        forceViscous += o.forceViscous;
+        torquePressure += o.torquePressure;
+        torqueViscous += o.torqueViscous;
+        return *this;
+    }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
