@@ -6,7 +6,7 @@
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-void Foam::viscometerSetup::writeVector
+void Foam::slurry::viscometer::writeVector
 (
     Ostream& os,
     const scalar x,
@@ -18,7 +18,7 @@ void Foam::viscometerSetup::writeVector
 }
 
 
-void Foam::viscometerSetup::writeCylinder
+void Foam::slurry::viscometer::writeCylinder
 (
     Ostream& os,
     const word& name,
@@ -58,7 +58,7 @@ void Foam::viscometerSetup::writeCylinder
 }
 
 
-void Foam::viscometerSetup::writeAnnulusFill
+void Foam::slurry::viscometer::writeAnnulusFill
 (
     Ostream& os,
     const word& name,

@@ -1,8 +1,11 @@
 /*---------------------------------------------------------------------------*\
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
+Namespace
+    Foam::slurry::viscometer
+
 Description
-    The entries viscometerSetup writes into constant/viscometerGeometry:
+    The entries viscometerGeometry writes into constant/viscometerGeometry:
     a vector, a cylinder wall (sphWalls, demWalls) and an annulus fill
     region (fill, fillSolids) of fillParticles, as a lattice of rings or
     at random.
@@ -12,15 +15,17 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef viscometerSetup_geometryEntries_H
-#define viscometerSetup_geometryEntries_H
+#ifndef slurry_viscometer_geometryEntries_H
+#define slurry_viscometer_geometryEntries_H
 
 #include "Ostream.H"
 #include "word.H"
 
 namespace Foam
 {
-namespace viscometerSetup
+namespace slurry
+{
+namespace viscometer
 {
 
 //- (x y z)
@@ -74,7 +79,8 @@ void writeAnnulusFill(Ostream& os, const word& name, const annulusFill& f);
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace viscometerSetup
+} // End namespace viscometer
+} // End namespace slurry
 } // End namespace Foam
 
 #endif

@@ -2,8 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "bottomPacking.H"
-#include "gapPacking.H"
+#include "ringPacking.H"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +10,7 @@
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-int Foam::slurry::viscometer::spheresOnRing
+int Foam::slurry::spheresOnRing
 (
     const double r,
     const double s,
@@ -38,11 +37,43 @@ double ringChord(const double r, const int n, const double angle)
     return 2*r*std::sin(0.5*angle/n);
 }
 
+
+//- Rings s apart inwards from rOut whose spheres clear each other (and
+//  their images) by the clearance; closest lowered to their chords
+int clearRings
+(
+    const double rOut,
+    const double s,
+    const double angle,
+    const double clearance,
+    double& closest
+)
+{
+    int nr = 0;
+    for (int k = 0; ; ++k)
+    {
+        const double r = rOut - k*s;
+        if (r < 0.5*s)
+        {
+            break;
+        }
+        const double c =
+            ringChord(r, Foam::slurry::spheresOnRing(r, s, angle), angle);
+        if (c < clearance)
+        {
+            break;
+        }
+        closest = std::min(closest, c);
+        nr = k + 1;
+    }
+    return nr;
+}
+
 } // End anonymous namespace
 
 
-Foam::slurry::viscometer::bottomPacking
-Foam::slurry::viscometer::packBottom
+Foam::slurry::ringPacking
+Foam::slurry::packDiscRings
 (
     const double Ro,
     const double zBottom,
@@ -53,7 +84,7 @@ Foam::slurry::viscometer::packBottom
     const double angle
 )
 {
-    bottomPacking none;
+    ringPacking none;
     const double R = 0.5*d;
     const double rOut = Ro - R;
     const double zLo = zBottom + R;
@@ -68,7 +99,7 @@ Foam::slurry::viscometer::packBottom
     // spacing along a ring too) from the packing's clearance up, the
     // arrangements whose count is within 1 % of the fraction's, the one
     // with the widest closest spacing (or the nearest count)
-    bottomPacking best = none;
+    ringPacking best = none;
     double bestDeviation = std::numeric_limits<double>::max();
     const double band = zTop - zLo;
     const int layersMax = 1 + int(std::floor(band/clearance + 1e-9));
@@ -78,7 +109,7 @@ Foam::slurry::viscometer::packBottom
         const double dz = nz > 1 ? band/(nz - 1) : 0;
         for (double s = clearance; s < 3*s0; s *= 1.002)
         {
-            bottomPacking p;
+            ringPacking p;
             p.spacing = s;
             p.layers = nz;
             p.zFirst = zLo;
@@ -87,24 +118,8 @@ Foam::slurry::viscometer::packBottom
             // Rings s apart inwards from the cup, down to the innermost
             // whose spheres clear each other (and their images)
             p.lastRing = rOut;
-            int nr = 0;
             double closest = std::numeric_limits<double>::max();
-            for (int k = 0; ; ++k)
-            {
-                const double r = rOut - k*s;
-                if (r < 0.5*s)
-                {
-                    break;
-                }
-                const double c =
-                    ringChord(r, spheresOnRing(r, s, angle), angle);
-                if (c < clearance)
-                {
-                    break;
-                }
-                closest = std::min(closest, c);
-                nr = k + 1;
-            }
+            const int nr = clearRings(rOut, s, angle, clearance, closest);
             if (nr == 0)
             {
                 continue;
@@ -128,17 +143,7 @@ Foam::slurry::viscometer::packBottom
             }
             p.closest = closest;
 
-            const double deviation =
-                std::max(std::abs(p.count/target - 1), 0.01);
-            if
-            (
-                deviation < bestDeviation
-             || (deviation == bestDeviation && p.closest > best.closest)
-            )
-            {
-                best = p;
-                bestDeviation = deviation;
-            }
+            keepIfBetter(p, target, best, bestDeviation);
         }
     }
     return best;

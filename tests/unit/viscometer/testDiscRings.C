@@ -1,21 +1,20 @@
 /*---------------------------------------------------------------------------*\
   slurryFoam: unit tests of the solids' start packing under the bob
-  (bottomPacking.H): the rings and layers placed point by point as
+  (ringPacking.H): the rings and layers placed point by point as
   fillParticles places them (a sector's images included), their closest
   pair by brute force against the packing's bound, the volume fraction
   and the clearance from the cup, its bottom and the bob's end
 \*---------------------------------------------------------------------------*/
 
 #include "viscometerTestTools.H"
-#include "bottomPacking.H"
-#include "gapPacking.H"
+#include "ringPacking.H"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
-using namespace Foam::slurry::viscometer;
+using namespace Foam::slurry;
 
 namespace
 {
@@ -27,7 +26,7 @@ struct point { double x, y, z; };
 //- As fillParticles' annulus with rings, layers and an angle: ring k at
 //  firstRing + k dr, round(angle r/s) spheres at (j + (k + l)/2 mod 1)
 //  angle/n, layer l at zFirst + l dz
-std::vector<point> centres(const bottomPacking& p, const double angle)
+std::vector<point> centres(const ringPacking& p, const double angle)
 {
     std::vector<point> x;
     for (int l = 0; l < p.layers; ++l)
@@ -91,7 +90,7 @@ double closestPair(std::vector<point> x, const double angle)
 // spheres at 30 and 50 wt% (volume fractions 0.139, 0.274), in a 15 and a
 // 90 degree sector: within 1 % of the fraction, clear of the walls, the
 // closest pair no nearer than the bound and the bound at least 1.02 d
-TEST(bottomPacking, fillsUnderTheBob)
+TEST(discRings, fillsUnderTheBob)
 {
     const double Ro = 0.0075929, H = 0.0011858, d = 1e-4;
     const double zTop = -0.51*d;
@@ -105,8 +104,8 @@ TEST(bottomPacking, fillsUnderTheBob)
               + std::to_string(phi)
             );
             const double angle = angleDeg*pi/180;
-            const bottomPacking p =
-                packBottom(Ro, -H, H, zTop, d, phi, angle);
+            const ringPacking p =
+                packDiscRings(Ro, -H, H, zTop, d, phi, angle);
             ASSERT_GT(p.count, 0);
             const std::vector<point> x = centres(p, angle);
             ASSERT_EQ(long(x.size()), p.count);
@@ -128,10 +127,10 @@ TEST(bottomPacking, fillsUnderTheBob)
 
 
 // A fraction beyond the lattice's reach does not fit: the bound says so
-TEST(bottomPacking, reportsWhatDoesNotFit)
+TEST(discRings, reportsWhatDoesNotFit)
 {
-    const bottomPacking p =
-        packBottom(0.0075929, -0.0011858, 0.0011858, -0.51e-4, 1e-4, 0.6, pi/12);
+    const ringPacking p =
+        packDiscRings(0.0075929, -0.0011858, 0.0011858, -0.51e-4, 1e-4, 0.6, pi/12);
     EXPECT_TRUE(p.count == 0 || p.closest < packingClearance*1e-4 || std::abs(p.volumeFraction/0.6 - 1) > 0.01);
 }
 

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "gapPacking.H"
+#include "ringPacking.H"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@ namespace
 {
 
 //- Ring k's centre radius
-double ringRadius(const Foam::slurry::viscometer::gapPacking& p, const int k)
+double ringRadius(const Foam::slurry::ringPacking& p, const int k)
 {
     return p.firstRing + k*p.ringSpacing();
 }
@@ -24,9 +24,32 @@ double ringRadius(const Foam::slurry::viscometer::gapPacking& p, const int k)
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-double Foam::slurry::viscometer::closestCentres
+void Foam::slurry::keepIfBetter
 (
-    const gapPacking& p,
+    const ringPacking& p,
+    const double target,
+    ringPacking& best,
+    double& bestDeviation
+)
+{
+    // Within 1 % of the count: the widest spacing; otherwise the nearest
+    // count
+    const double deviation = std::max(std::abs(p.count/target - 1), 0.01);
+    if
+    (
+        deviation < bestDeviation
+     || (deviation == bestDeviation && p.closest > best.closest)
+    )
+    {
+        best = p;
+        bestDeviation = deviation;
+    }
+}
+
+
+double Foam::slurry::closestCentres
+(
+    const ringPacking& p,
     const double depth
 )
 {
@@ -73,7 +96,7 @@ double Foam::slurry::viscometer::closestCentres
 }
 
 
-Foam::slurry::viscometer::gapPacking Foam::slurry::viscometer::packGap
+Foam::slurry::ringPacking Foam::slurry::packAnnulusRings
 (
     const double Ri,
     const double Ro,
@@ -83,7 +106,7 @@ Foam::slurry::viscometer::gapPacking Foam::slurry::viscometer::packGap
     const int sectors
 )
 {
-    gapPacking none;
+    ringPacking none;
     const long S = std::max(1, sectors);
     const double R = 0.5*d;
     const double w = (Ro - Ri) - d;
@@ -104,7 +127,7 @@ Foam::slurry::viscometer::gapPacking Foam::slurry::viscometer::packGap
     const int layersMax =
         threeD ? std::max(1, int(std::floor(depth/(0.5*d) + 1e-9))) : 1;
 
-    gapPacking best = none;
+    ringPacking best = none;
     double bestDeviation = std::numeric_limits<double>::max();
     for (int nr = 1; nr <= ringsMax; ++nr)
     {
@@ -115,28 +138,17 @@ Foam::slurry::viscometer::gapPacking Foam::slurry::viscometer::packGap
             {
                 continue;
             }
-            gapPacking p;
+            ringPacking p;
             p.rings = nr;
             p.perRing = int(N);
             p.layers = nz;
+            p.count = long(nr)*p.perRing*nz;
             p.firstRing = nr > 1 ? Ri + R : 0.5*(Ri + Ro);
             p.lastRing = nr > 1 ? Ro - R : p.firstRing;
-            p.volumeFraction = phi*p.count()/target;
+            p.volumeFraction = phi*p.count/target;
             p.closest = closestCentres(p, depth);
 
-            // Within 1 % of the count: the widest spacing; otherwise the
-            // nearest count
-            const double deviation =
-                std::max(std::abs(p.count()/target - 1), 0.01);
-            if
-            (
-                deviation < bestDeviation
-             || (deviation == bestDeviation && p.closest > best.closest)
-            )
-            {
-                best = p;
-                bestDeviation = deviation;
-            }
+            keepIfBetter(p, target, best, bestDeviation);
         }
     }
     return best;

@@ -1,19 +1,19 @@
 /*---------------------------------------------------------------------------*\
   slurryFoam: unit tests of the solids' start packing in the viscometer gap
-  (gapPacking.H): the packing is built point by point as fillParticles
+  (ringPacking.H): the packing is built point by point as fillParticles
   places it, and its closest pair, volume fraction and wall clearance are
   measured by brute force
 \*---------------------------------------------------------------------------*/
 
 #include "viscometerTestTools.H"
-#include "gapPacking.H"
+#include "ringPacking.H"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
-using namespace Foam::slurry::viscometer;
+using namespace Foam::slurry;
 
 namespace
 {
@@ -25,7 +25,7 @@ struct point { double x, y, z; };
 //- The centres as fillParticles places them (annulus with rings,
 //  perRing and, in 3D, layers over [0, depth)): ring k's spheres at
 //  (j + (k + l)/2 mod 1) 2 pi/perRing
-std::vector<point> centres(const gapPacking& p, const double depth)
+std::vector<point> centres(const ringPacking& p, const double depth)
 {
     std::vector<point> x;
     const int nl = depth > 0 ? p.layers : 1;
@@ -83,7 +83,7 @@ double volumeFraction(const double c)
 // annulus2D at 30/50/65/80 wt% and a 3D slab of six diameters at 30/50/65
 // wt%: the fraction within 1 %, the centres clear of the walls, the
 // closest pair as computed and at least 1.02 d apart
-TEST(gapPacking, fitsThePapersConcentrations)
+TEST(annulusRings, fitsThePapersConcentrations)
 {
     struct scene { double c, depth; };
     const scene cases[] =
@@ -98,10 +98,10 @@ TEST(gapPacking, fitsThePapersConcentrations)
             "c " + std::to_string(s.c) + ", depth " + std::to_string(s.depth)
         );
         const double phi = volumeFraction(s.c);
-        const gapPacking p = packGap(Ri, Ro, d, phi, s.depth);
-        ASSERT_GT(p.count(), 0);
+        const ringPacking p = packAnnulusRings(Ri, Ro, d, phi, s.depth);
+        ASSERT_GT(p.count, 0);
         const std::vector<point> x = centres(p, s.depth);
-        ASSERT_EQ(long(x.size()), p.count());
+        ASSERT_EQ(long(x.size()), p.count);
 
         // Volume fraction of what is placed
         const double gap = pi*(Ro*Ro - Ri*Ri);
@@ -133,22 +133,22 @@ TEST(gapPacking, fitsThePapersConcentrations)
 
 // Fractions above the densest packings of equal discs (0.9069) and spheres
 // (0.7405) cannot fit: reported by the closest distance
-TEST(gapPacking, reportsWhatDoesNotFit)
+TEST(annulusRings, reportsWhatDoesNotFit)
 {
-    EXPECT_LT(packGap(Ri, Ro, d, 0.92, 0).closest, d);
-    EXPECT_LT(packGap(Ri, Ro, d, 0.75, 6*d).closest, d);
+    EXPECT_LT(packAnnulusRings(Ri, Ro, d, 0.92, 0).closest, d);
+    EXPECT_LT(packAnnulusRings(Ri, Ro, d, 0.75, 6*d).closest, d);
 
     // Solids wider than the gap: nothing placed
-    const gapPacking wide = packGap(Ri, Ri + 0.9*d, d, 0.1, 0);
-    EXPECT_EQ(wide.count(), 0);
+    const ringPacking wide = packAnnulusRings(Ri, Ri + 0.9*d, d, 0.1, 0);
+    EXPECT_EQ(wide.count, 0);
 }
 
 
 // An odd number of layers meets its own stagger across the periodic seam:
 // the closest distance counts the seam (brute force agrees)
-TEST(gapPacking, closestCountsThePeriodicSeam)
+TEST(annulusRings, closestCountsThePeriodicSeam)
 {
-    gapPacking p;
+    ringPacking p;
     p.rings = 2;
     p.perRing = 200;
     p.layers = 3;
@@ -169,7 +169,7 @@ TEST(gapPacking, closestCountsThePeriodicSeam)
 // A sector of 360/S degrees (sector3D): every ring's count a multiple of
 // S, so the sector's share repeats round the axis; the fraction still
 // within 1 % and the packing still fits
-TEST(gapPacking, repeatsRoundTheAxisInSectors)
+TEST(annulusRings, repeatsRoundTheAxisInSectors)
 {
     for (const int S : {24, 12})
     {
@@ -177,8 +177,8 @@ TEST(gapPacking, repeatsRoundTheAxisInSectors)
         {
             SCOPED_TRACE("S " + std::to_string(S) + ", c " + std::to_string(c));
             const double phi = volumeFraction(c);
-            const gapPacking p = packGap(Ri, Ro, d, phi, 6*d, S);
-            ASSERT_GT(p.count(), 0);
+            const ringPacking p = packAnnulusRings(Ri, Ro, d, phi, 6*d, S);
+            ASSERT_GT(p.count, 0);
             EXPECT_EQ(p.perRing % S, 0);
             EXPECT_LT(std::abs(p.volumeFraction/phi - 1), 0.01);
             EXPECT_GE(p.closest, packingClearance*d);
