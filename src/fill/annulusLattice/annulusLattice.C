@@ -90,18 +90,6 @@ zLayers readLayers
 } // End anonymous namespace
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::slurry::fillRegions::annulusLattice::annulusLattice
-(
-    const dictionary& dict,
-    const fillDomain& domain
-)
-:
-    fillRegion(dict, domain)
-{}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::slurry::fillRegions::annulusLattice::fill

@@ -69,7 +69,7 @@ public:
     // Constructors
 
         //- Construct from the region's sub-dictionary and the domain
-        annulusLattice(const dictionary& dict, const fillDomain& domain);
+        using fillRegion::fillRegion;
 
 
     //- Destructor

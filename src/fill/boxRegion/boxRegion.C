@@ -132,18 +132,6 @@ void fillSquare
 } // End anonymous namespace
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::slurry::fillRegions::boxRegion::boxRegion
-(
-    const dictionary& dict,
-    const fillDomain& domain
-)
-:
-    fillRegion(dict, domain)
-{}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::slurry::fillRegions::boxRegion::fill

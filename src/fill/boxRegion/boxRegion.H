@@ -57,7 +57,7 @@ public:
     // Constructors
 
         //- Construct from the region's sub-dictionary and the domain
-        boxRegion(const dictionary& dict, const fillDomain& domain);
+        using fillRegion::fillRegion;
 
 
     //- Destructor

@@ -102,18 +102,6 @@ void readHeights
 } // End anonymous namespace
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::slurry::fillRegions::randomAnnulus::randomAnnulus
-(
-    const dictionary& dict,
-    const fillDomain& domain
-)
-:
-    fillRegion(dict, domain)
-{}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::slurry::fillRegions::randomAnnulus::fill

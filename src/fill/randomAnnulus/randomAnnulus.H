@@ -66,7 +66,7 @@ public:
     // Constructors
 
         //- Construct from the region's sub-dictionary and the domain
-        randomAnnulus(const dictionary& dict, const fillDomain& domain);
+        using fillRegion::fillRegion;
 
 
     //- Destructor
