@@ -3,14 +3,11 @@
 \*---------------------------------------------------------------------------*/
 
 #include "verletList.H"
+#include "threadBlocks.H"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
-
-#ifdef _OPENMP
-    #include <omp.h>
-#endif
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -78,14 +75,11 @@ void Foam::slurry::verletList::build
 
     nFirst = std::min(nFirst, n);
 
-    int nThreads = 1;
-    #ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-    #endif
-    if (n < neighbourThreshold)
-    {
-        nThreads = 1;
-    }
+    const threadBlocks blocks
+    (
+        nFirst, threadBlocks::threadsFor(n, neighbourThreshold)
+    );
+    const int nThreads = blocks.nThreads();
 
     // Rows of the first nFirst particles: searched, each thread a
     // contiguous block into its own buffer
@@ -97,12 +91,9 @@ void Foam::slurry::verletList::build
 
     #pragma omp parallel num_threads(nThreads)
     {
-        int t = 0;
-        #ifdef _OPENMP
-        t = omp_get_thread_num();
-        #endif
-        const std::size_t lo = nFirst*t/nThreads;
-        const std::size_t hi = nFirst*(t + 1)/nThreads;
+        const int t = threadBlocks::thread();
+        const std::size_t lo = blocks.begin(t);
+        const std::size_t hi = blocks.end(t);
         std::vector<std::uint32_t>& buf = buffers[t];
         buf.clear();
         buf.reserve((hi - lo)*perRow);
@@ -156,11 +147,8 @@ void Foam::slurry::verletList::build
         neighbours_.resize(start_[n]);
         #pragma omp parallel num_threads(nThreads)
         {
-            int t = 0;
-            #ifdef _OPENMP
-            t = omp_get_thread_num();
-            #endif
-            const std::size_t lo = nFirst*t/nThreads;
+            const int t = threadBlocks::thread();
+            const std::size_t lo = blocks.begin(t);
             std::copy
             (
                 buffers[t].begin(), buffers[t].end(),

@@ -45,7 +45,7 @@ Description
 
     With the domain's rotational periodicity (a sector standing for the
     whole) the searches see the images of the liquid and of the solids
-    across the seams (couplingImages): the liquid's velocity turned with
+    across the seams (sectorImages): the liquid's velocity turned with
     its images, a solid image's reaction turned onto the liquid near it.
 
     In 2D the liquid is a slab of unit depth and the solids are spheres
@@ -87,7 +87,7 @@ SourceFiles
 #include "domainBox.H"
 #include "cellLinkedList.H"
 #include "couplingKernel.H"
-#include "couplingImages.H"
+#include "sectorImages.H"
 #include "dragModel.H"
 #include "rheologyModel.H"
 #include "IOdictionary.H"
@@ -134,8 +134,8 @@ private:
         //  liquid and the solids with their images across its seams, as
         //  the cells above were built on
         std::shared_ptr<const sectorPeriodicity> sector_;
-        couplingImages fluidImages_;
-        couplingImages solidImages_;
+        sectorImages fluidImages_;
+        sectorImages solidImages_;
 
 
     // Scratch and diagnostics (per DEM particle)

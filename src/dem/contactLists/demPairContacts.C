@@ -4,14 +4,11 @@
 
 #include "demPairContacts.H"
 #include "demIdMap.H"
+#include "threadBlocks.H"
 
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
-
-#ifdef _OPENMP
-    #include <omp.h>
-#endif
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -237,26 +234,17 @@ void Foam::slurry::dem::pairContactList::build
     const int* iturn = images.turn;
     const int S = images.sectors;
 
-    int nThreads = 1;
-    #ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-    #endif
-    if (n < neighbourThreshold)
-    {
-        nThreads = 1;
-    }
+    const threadBlocks blocks(n, threadBlocks::threadsFor(n, neighbourThreshold));
+    const int nThreads = blocks.nThreads();
 
     std::vector<std::vector<std::uint32_t>> buffers(nThreads);
     std::vector<std::size_t> counts(n);
 
     #pragma omp parallel num_threads(nThreads)
     {
-        int t = 0;
-        #ifdef _OPENMP
-        t = omp_get_thread_num();
-        #endif
-        const std::size_t lo = n*t/nThreads;
-        const std::size_t hi = n*(t + 1)/nThreads;
+        const int t = threadBlocks::thread();
+        const std::size_t lo = blocks.begin(t);
+        const std::size_t hi = blocks.end(t);
         std::vector<std::uint32_t>& buf = buffers[t];
         buf.clear();
         buf.reserve((hi - lo)*8);
@@ -316,12 +304,9 @@ void Foam::slurry::dem::pairContactList::build
 
     #pragma omp parallel num_threads(nThreads) reduction(+:nCarried)
     {
-        int t = 0;
-        #ifdef _OPENMP
-        t = omp_get_thread_num();
-        #endif
-        const std::size_t lo = n*t/nThreads;
-        const std::size_t hi = n*(t + 1)/nThreads;
+        const int t = threadBlocks::thread();
+        const std::size_t lo = blocks.begin(t);
+        const std::size_t hi = blocks.end(t);
         const std::vector<std::uint32_t>& buf = buffers[t];
         std::size_t b = 0;
         for (std::size_t i = lo; i < hi; ++i)

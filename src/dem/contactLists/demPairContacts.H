@@ -30,7 +30,7 @@ Description
     Rotational periodicity (enableTurns()): the positions of the search
     are those of the particles, x[0, n), then of their images, x[n ..),
     image g being particle source[g] turned by turn[g] sector angles
-    about the axis (rotationalImages).  A pair (i, image g) stands for
+    about the axis (sectorImages).  A pair (i, image g) stands for
     the contact of i with the image of source[g]; the canonical form of
     a contact across a seam is the one whose turn t, taken in
     (-S/2, S/2] for S sectors, is positive (both views when t = S/2: the
@@ -57,6 +57,7 @@ SourceFiles
 
 #include "particleSet.H"
 #include "cellLinkedList.H"
+#include "sectorImages.H"
 
 #include <Eigen/Dense>
 
@@ -77,6 +78,18 @@ struct pairImageSet
 
     //- Number of sectors round the axis
     int sectors = 0;
+
+    //- No images
+    pairImageSet() = default;
+
+    //- The images of a choice of positive turns
+    explicit pairImageSet(const sectorImages& images)
+    :
+        source(images.sources()),
+        turn(images.turnsOf()),
+        size(images.nImages()),
+        sectors(int(images.sector().sectors()))
+    {}
 };
 
 

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
   slurryFoam: unit tests of the DEM contacts across the seams of a
-  rotationally periodic sector (rotationalImages, pairContactList with
+  rotationally periodic sector (sectorImages, pairContactList with
   turns): a contact across a seam is listed once, as the particle and the
   image of positive turn; when a particle wraps into the sector the
   contact is re-keyed, its history turned with the first partner (or
@@ -10,13 +10,13 @@
 
 #include "demTestTools.H"
 #include "demPairContacts.H"
-#include "rotationalImages.H"
+#include "sectorImages.H"
 
 using namespace demTest;
 using Foam::slurry::domainBox;
 using Foam::slurry::cellLinkedList;
 using Foam::slurry::sectorPeriodicity;
-using Foam::slurry::dem::rotationalImages;
+using Foam::slurry::sectorImages;
 using Foam::slurry::dem::canonicalTurn;
 
 namespace
@@ -36,12 +36,12 @@ struct twoSpheres
     sectorPeriodicity sector{vec3::Zero(), 2, 45};
     domainBox box{vec3(-1.5, -1.5, -0.1), vec3(1.5, 1.5, 0.1), {false, false, false}, 3};
     cellLinkedList cells{box, 0.05};
-    rotationalImages images{sector};
+    sectorImages images{&sector, sectorImages::turnSelection::positive};
+    std::vector<double> imageR;
     pairContactList list{"grains.demContacts"};
     std::vector<vec3> x;
     std::vector<double> R{0.01, 0.01};
     std::vector<std::int64_t> id{10, 20};
-    std::vector<vec3> zero{vec3::Zero(), vec3::Zero()};
 
     twoSpheres(const double theta0, const double theta1)
     :
@@ -52,12 +52,12 @@ struct twoSpheres
 
     void build()
     {
-        images.choose(x.data(), R.data(), 2, 0.03);
-        images.place(x.data(), zero.data(), zero.data());
+        images.choose(x.data(), 2, 0.03);
+        images.copy(R.data(), imageR);
         list.build
         (
-            cells, images.x(), images.R(), id.data(), 2, 0.01,
-            images.imageSet()
+            cells, images.x(), imageR.data(), id.data(), 2, 0.01,
+            pairContactList::imageSet(images)
         );
     }
 

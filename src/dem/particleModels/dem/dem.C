@@ -4,6 +4,7 @@
 
 #include "dem.H"
 #include "spatialOrder.H"
+#include "threadBlocks.H"
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
@@ -13,10 +14,6 @@
 
 #include <algorithm>
 #include <sstream>
-
-#ifdef _OPENMP
-    #include <omp.h>
-#endif
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -522,24 +519,15 @@ void Foam::slurry::particleModels::dem::buildWallCandidates()
         return;
     }
 
-    int nThreads = 1;
-    #ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-    #endif
-    if (n < neighbourThreshold)
-    {
-        nThreads = 1;
-    }
+    const threadBlocks blocks(n, threadBlocks::threadsFor(n, neighbourThreshold));
+    const int nThreads = blocks.nThreads();
     std::vector<std::vector<wallCandidate>> buffers(nThreads);
 
     #pragma omp parallel num_threads(nThreads)
     {
-        int t = 0;
-        #ifdef _OPENMP
-        t = omp_get_thread_num();
-        #endif
-        const std::size_t lo = n*t/nThreads;
-        const std::size_t hi = n*(t + 1)/nThreads;
+        const int t = threadBlocks::thread();
+        const std::size_t lo = blocks.begin(t);
+        const std::size_t hi = blocks.end(t);
         std::vector<wallCandidate>& buf = buffers[t];
         std::vector<std::int32_t> tris;
 
@@ -642,14 +630,15 @@ void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
     if (images_)
     {
         // The images within the search's reach of the sector
-        images_->choose(x, R, n, 2*Rmax_ + skin_);
-        images_->place
-        (
-            x, set_.velocity(), set_.get<vec3>("angularVelocity").begin()
-        );
+        images_->choose(x, n, 2*Rmax_ + skin_);
+        images_->copy(R, imageR_);
         xAll = images_->x();
-        Rall = images_->R();
-        pairs_.build(*cells_, xAll, Rall, id, n, skin_, images_->imageSet());
+        Rall = imageR_.data();
+        pairs_.build
+        (
+            *cells_, xAll, Rall, id, n, skin_,
+            demLib::pairContactList::imageSet(*images_)
+        );
     }
     else
     {
@@ -666,7 +655,7 @@ void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
     poseBuild_ = pose_;
 
     // (the masses of the images too, for the pair sweep)
-    const std::size_t nImages = images_ ? images_->size() : 0;
+    const std::size_t nImages = images_ ? images_->nImages() : 0;
     mass_.resize(n + nImages);
     invMass_.resize(n);
     invInertia_.resize(n);
@@ -678,9 +667,9 @@ void Foam::slurry::particleModels::dem::rebuild(const bool reindexed)
         invMass_[i] = 1/m;
         invInertia_[i] = 1/(0.4*m*R[i]*R[i]);
     }
-    for (std::size_t g = 0; g < nImages; ++g)
+    if (images_)
     {
-        mass_[n + g] = mass_[images_->source(g)];
+        images_->copyImages(mass_.data());
     }
 
     const std::size_t np = pairs_.size();
@@ -1143,7 +1132,13 @@ Foam::slurry::particleModels::dem::dem
     if (sector_)
     {
         pairs_.enableTurns();
-        images_.reset(new demLib::rotationalImages(*sector_));
+        images_.reset
+        (
+            new sectorImages
+            (
+                sector_.get(), sectorImages::turnSelection::positive
+            )
+        );
     }
 
     pose_.resize(walls_.size());
@@ -1337,7 +1332,7 @@ double Foam::slurry::particleModels::dem::deepestContact
     std::size_t kw = 0;
     // (with rotational periodicity, second partners may be images)
     const vec3* xAll = images_ ? images_->x() : x;
-    const double* Rall = images_ ? images_->R() : R;
+    const double* Rall = images_ ? imageR_.data() : R;
     const std::size_t n = set_.size();
     const auto source = [&](const std::uint32_t j)
     {
@@ -1495,7 +1490,7 @@ void Foam::slurry::particleModels::dem::writeInfo(Ostream& os) const
         os  << "    rotational periodicity  sector of "
             << sector_->angle()*180/constant::mathematical::pi << " deg ("
             << sector_->sectors() << " round the axis), "
-            << images_->size() << " images across the seams" << nl;
+            << images_->nImages() << " images across the seams" << nl;
     }
     os  << "    memory order        ";
     if (reorderSelf_)

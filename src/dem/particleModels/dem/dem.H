@@ -116,7 +116,7 @@ Description
     back through the other, turned by a sector angle, with its velocity,
     angular velocity and contact histories (pair and wall) turned with it,
     and the lists are built again.  The pair search and sweep see the
-    images of the particles near the seams (rotationalImages: positions,
+    images of the particles near the seams (sectorImages: positions,
     velocities and angular velocities turned); a pair of a particle and
     an image gives the particle its force and the image's source the
     reaction turned back.  Contacts across a seam are kept by (id, id,
@@ -234,7 +234,7 @@ SourceFiles
 #include "demWall.H"
 #include "demPairContacts.H"
 #include "demWallContacts.H"
-#include "rotationalImages.H"
+#include "sectorImages.H"
 #include "cellLinkedList.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
@@ -385,7 +385,13 @@ private:
         //- Rotational periodicity of the domain (null: none) and the
         //  images across its seams
         std::shared_ptr<const sectorPeriodicity> sector_;
-        std::unique_ptr<demLib::rotationalImages> images_;
+        std::unique_ptr<sectorImages> images_;
+
+        //- Radii, velocities and angular velocities of the particles
+        //  followed by their images (the pair search and sweep)
+        std::vector<double> imageR_;
+        std::vector<vec3> imageV_;
+        std::vector<vec3> imageW_;
 
         //- DEM steps per solver step (0: auto)
         label subSteps_;

@@ -23,20 +23,13 @@ Description
 
 #include "dem.H"
 #include "contactKernelBatch.H"
-
-#ifdef _OPENMP
-    #include <omp.h>
-#endif
+#include "threadBlocks.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 int Foam::slurry::particleModels::dem::nThreads() const
 {
-    int nt = 1;
-    #ifdef _OPENMP
-    nt = omp_get_max_threads();
-    #endif
-    return set_.size() >= neighbourThreshold ? nt : 1;
+    return threadBlocks::threadsFor(set_.size(), neighbourThreshold);
 }
 
 
@@ -59,11 +52,13 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
     if (images_)
     {
         // The particles followed by their images across the seams
-        images_->place(x, v, w);
+        images_->place(x);
+        images_->turnedCopy(v, imageV_);
+        images_->turnedCopy(w, imageW_);
         x = images_->x();
-        v = images_->v();
-        w = images_->w();
-        R = images_->R();
+        v = imageV_.data();
+        w = imageW_.data();
+        R = imageR_.data();
     }
 
     const demLib::contactLaw law = table_.law();
@@ -71,6 +66,7 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
     const periodicImage& image = image_;
     const bool periodic = periodic_;
     const int nt = nThreads();
+    const threadBlocks blocks(np, nt);
     // (images: their reactions are turned back when gathered)
     const bool scatter = (nt == 1) && !images_;
     typedef demLib::lanes::widest pack;
@@ -96,12 +92,9 @@ void Foam::slurry::particleModels::dem::pairSweep(const scalar dt)
 
     #pragma omp parallel num_threads(nt) reduction(+:nTouch) reduction(max:maxOverlap)
     {
-        int t = 0;
-        #ifdef _OPENMP
-        t = omp_get_thread_num();
-        #endif
-        const std::size_t lo = np*t/nt;
-        const std::size_t hi = np*(t + 1)/nt;
+        const int t = threadBlocks::thread();
+        const std::size_t lo = blocks.begin(t);
+        const std::size_t hi = blocks.end(t);
 
         // In chunks: first the pairs that touch (the others forgotten),
         // then those through the kernel a pack's width at a time (the
@@ -258,19 +251,17 @@ void Foam::slurry::particleModels::dem::particleSweep
     const bool withWalls = !walls_.empty();
     const bool inheriting = wallContacts_.indexed();
     const int nt = nThreads();
+    const threadBlocks blocks(n, nt);
     const bool gather = (nt > 1) || bool(images_);
-    const std::size_t nImages = images_ ? images_->size() : 0;
+    const std::size_t nImages = images_ ? images_->nImages() : 0;
 
     wallBuffers_.resize(nt);
 
     #pragma omp parallel num_threads(nt)
     {
-        int t = 0;
-        #ifdef _OPENMP
-        t = omp_get_thread_num();
-        #endif
-        const std::size_t lo = n*t/nt;
-        const std::size_t hi = n*(t + 1)/nt;
+        const int t = threadBlocks::thread();
+        const std::size_t lo = blocks.begin(t);
+        const std::size_t hi = blocks.end(t);
 
         std::vector<demLib::wallContactRecord>& buf = wallBuffers_[t];
         buf.clear();
