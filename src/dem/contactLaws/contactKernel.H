@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Namespace
-    Foam::slurry::dem
+    Foam::slurry::granular
 
 Description
     The contact law of contactLaw.H (pairForce) in the form the DEM sweeps
@@ -27,8 +27,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_contactKernel_H
-#define slurry_dem_contactKernel_H
+#ifndef slurry_granular_contactKernel_H
+#define slurry_granular_contactKernel_H
 
 #include "contactLaw.H"
 
@@ -36,7 +36,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- The constants of a material pair as the kernel uses them
@@ -239,7 +239,7 @@ SLURRY_DEM_INLINE void contactKernel
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

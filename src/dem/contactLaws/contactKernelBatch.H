@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Namespace
-    Foam::slurry::dem
+    Foam::slurry::granular
 
 Description
     The contact kernel of contactKernel.H for a batch of contacts at once,
@@ -26,8 +26,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_contactKernelBatch_H
-#define slurry_dem_contactKernelBatch_H
+#ifndef slurry_granular_contactKernelBatch_H
+#define slurry_granular_contactKernelBatch_H
 
 #include "contactKernel.H"
 
@@ -37,7 +37,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- One sphere-sphere contact of a batched kernel call: the normal,
@@ -277,7 +277,7 @@ SLURRY_DEM_INLINE void contactKernelBatch
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

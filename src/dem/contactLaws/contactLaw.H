@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Namespace
-    Foam::slurry::dem
+    Foam::slurry::granular
 
 Description
     The composed DEM contact law and its per-contact kernel pairForce():
@@ -105,8 +105,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_contactLaw_H
-#define slurry_dem_contactLaw_H
+#ifndef slurry_granular_contactLaw_H
+#define slurry_granular_contactLaw_H
 
 #include "hertzMindlin.H"
 
@@ -123,7 +123,7 @@ namespace slurry
 //  nothing of libslurryCore
 using vec3 = Eigen::Vector3d;
 
-namespace dem
+namespace granular
 {
 
 
@@ -380,7 +380,7 @@ inline contactForce pairForce
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

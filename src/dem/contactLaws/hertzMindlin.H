@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Namespace
-    Foam::slurry::dem
+    Foam::slurry::granular
 
 Description
     Hertz-Mindlin contact formulas as inline functions of plain numbers: the
@@ -18,7 +18,7 @@ Description
         \frac{1}{m^*} = \frac{1}{m_1} + \frac{1}{m_2}
     \f]
     (the G* form is the standard \f$ (2-\nu)/G \f$ with \f$ G = Y/(2(1+\nu))
-    \f$).  A rigid body has Y = infinity (constant dem::rigid); a plane
+    \f$).  A rigid body has Y = infinity (constant granular::rigid); a plane
     wall has R = m = infinity: its terms vanish.
 
     Normal (Hertz) and tangential (Mindlin) stiffness at overlap
@@ -71,8 +71,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_hertzMindlin_H
-#define slurry_dem_hertzMindlin_H
+#ifndef slurry_granular_hertzMindlin_H
+#define slurry_granular_hertzMindlin_H
 
 #include <cmath>
 #include <limits>
@@ -81,7 +81,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 // * * * * * * * * * * * * * * * * Constants * * * * * * * * * * * * * * * //
@@ -137,14 +137,14 @@ inline double effectiveShearModulus
 }
 
 
-//- Effective radius R*; R2 = dem::rigid (infinity) for a plane
+//- Effective radius R*; R2 = granular::rigid (infinity) for a plane
 inline double effectiveRadius(const double R1, const double R2)
 {
     return 1/(1/R1 + 1/R2);
 }
 
 
-//- Effective mass m*; m2 = dem::rigid (infinity) for a wall
+//- Effective mass m*; m2 = granular::rigid (infinity) for a wall
 inline double effectiveMass(const double m1, const double m2)
 {
     return 1/(1/m1 + 1/m2);
@@ -278,7 +278,7 @@ inline double hertzMaxForce
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Namespace
-    Foam::slurry::dem::lanes
+    Foam::slurry::granular::lanes
 
 Description
     Packs of doubles in one SIMD register, for the batched contact kernel
@@ -21,8 +21,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_simdLanes_H
-#define slurry_dem_simdLanes_H
+#ifndef slurry_granular_simdLanes_H
+#define slurry_granular_simdLanes_H
 
 #include <immintrin.h>
 
@@ -30,7 +30,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 namespace lanes
 {
@@ -234,7 +234,7 @@ inline void scatter3(const vec<D>& v, const Put& put)
 }
 
 } // End namespace lanes
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::idMap
+    Foam::slurry::granular::idMap
 
 Description
     Particle id to current index: a dense table when the ids are small
@@ -16,8 +16,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demIdMap_H
-#define slurry_dem_demIdMap_H
+#ifndef slurry_granular_demIdMap_H
+#define slurry_granular_demIdMap_H
 
 #include <algorithm>
 #include <cstdint>
@@ -28,7 +28,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 class idMap
@@ -84,7 +84,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Namespace
-    Foam::slurry::dem
+    Foam::slurry::granular
 
 Description
     Rigid spheres and plane walls, their contact geometry and the
@@ -37,8 +37,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_rigidBodies_H
-#define slurry_dem_rigidBodies_H
+#ifndef slurry_granular_rigidBodies_H
+#define slurry_granular_rigidBodies_H
 
 #include "contactLaw.H"
 
@@ -46,7 +46,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- A rigid sphere with its force and torque accumulators
@@ -146,7 +146,7 @@ inline contactKinematics spherePlaneKinematics
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -8,7 +8,7 @@
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::slurry::dem::twoBodySystem::computeForces(const double dt)
+void Foam::slurry::granular::twoBodySystem::computeForces(const double dt)
 {
     a_.force = a_.mass*gravity_;
     a_.torque.setZero();
@@ -40,7 +40,7 @@ void Foam::slurry::dem::twoBodySystem::computeForces(const double dt)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::dem::twoBodySystem::twoBodySystem
+Foam::slurry::granular::twoBodySystem::twoBodySystem
 (
     const contactLaw& law,
     const pairCoeffs& coeffs,
@@ -56,15 +56,15 @@ Foam::slurry::dem::twoBodySystem::twoBodySystem
     wall_(),
     withWall_(false),
     gravity_(gravity),
-    Rstar_(dem::effectiveRadius(a.radius, b.radius)),
-    mstar_(dem::effectiveMass(a.mass, b.mass)),
+    Rstar_(granular::effectiveRadius(a.radius, b.radius)),
+    mstar_(granular::effectiveMass(a.mass, b.mass)),
     time_(0)
 {
     computeForces(0);
 }
 
 
-Foam::slurry::dem::twoBodySystem::twoBodySystem
+Foam::slurry::granular::twoBodySystem::twoBodySystem
 (
     const contactLaw& law,
     const pairCoeffs& coeffs,
@@ -91,7 +91,7 @@ Foam::slurry::dem::twoBodySystem::twoBodySystem
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::slurry::dem::twoBodySystem::step(const double dt)
+void Foam::slurry::granular::twoBodySystem::step(const double dt)
 {
     const double h = 0.5*dt;
 
@@ -119,8 +119,8 @@ void Foam::slurry::dem::twoBodySystem::step(const double dt)
 }
 
 
-Foam::slurry::dem::impactSummary
-Foam::slurry::dem::twoBodySystem::runImpact
+Foam::slurry::granular::impactSummary
+Foam::slurry::granular::twoBodySystem::runImpact
 (
     const double dt,
     const double maxTime

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::twoBodySystem
+    Foam::slurry::granular::twoBodySystem
 
 Description
     A sphere against another sphere or against a plane wall, advanced by
@@ -31,8 +31,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_twoBodySystem_H
-#define slurry_dem_twoBodySystem_H
+#ifndef slurry_granular_twoBodySystem_H
+#define slurry_granular_twoBodySystem_H
 
 #include "rigidBodies.H"
 
@@ -40,7 +40,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- What runImpact measured
@@ -144,7 +144,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -15,27 +15,27 @@
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
-const Foam::wordList Foam::slurry::dem::materialTable::normalModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::normalModelNames
 {
     "hertz"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::tangentialModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::tangentialModelNames
 {
     "mindlin", "none"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::dampingModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::dampingModelNames
 {
     "viscoelastic", "none"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::rollingModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::rollingModelNames
 {
     "epsd", "constantTorque", "none"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::entryNames
+const Foam::wordList Foam::slurry::granular::materialTable::entryNames
 {
     "normalModel", "tangentialModel", "dampingModel", "rollingModel",
     "allowAttraction", "materials", "interactions"
@@ -65,13 +65,13 @@ std::string pairText(const Foam::word& a, const Foam::word& b)
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-const Foam::word& Foam::slurry::dem::modelName(normalModel)
+const Foam::word& Foam::slurry::granular::modelName(normalModel)
 {
     return materialTable::normalModelNames[0];
 }
 
 
-const Foam::word& Foam::slurry::dem::modelName(tangentialModel m)
+const Foam::word& Foam::slurry::granular::modelName(tangentialModel m)
 {
     return materialTable::tangentialModelNames
     [
@@ -80,7 +80,7 @@ const Foam::word& Foam::slurry::dem::modelName(tangentialModel m)
 }
 
 
-const Foam::word& Foam::slurry::dem::modelName(dampingModel m)
+const Foam::word& Foam::slurry::granular::modelName(dampingModel m)
 {
     return materialTable::dampingModelNames
     [
@@ -89,7 +89,7 @@ const Foam::word& Foam::slurry::dem::modelName(dampingModel m)
 }
 
 
-const Foam::word& Foam::slurry::dem::modelName(rollingModel m)
+const Foam::word& Foam::slurry::granular::modelName(rollingModel m)
 {
     const label i =
         m == rollingModel::epsd ? 0
@@ -101,7 +101,7 @@ const Foam::word& Foam::slurry::dem::modelName(rollingModel m)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::slurry::dem::materialTable::readModels(const dictionary& dict)
+void Foam::slurry::granular::materialTable::readModels(const dictionary& dict)
 {
     input::readChoice(dict, "normalModel", normalModelNames);
     law_.normal = normalModel::hertz;
@@ -130,7 +130,7 @@ void Foam::slurry::dem::materialTable::readModels(const dictionary& dict)
 }
 
 
-void Foam::slurry::dem::materialTable::readMaterials(const dictionary& dict)
+void Foam::slurry::granular::materialTable::readMaterials(const dictionary& dict)
 {
     const dictionary& mats = input::subDict(dict, "materials");
 
@@ -181,7 +181,7 @@ void Foam::slurry::dem::materialTable::readMaterials(const dictionary& dict)
                         << exit(FatalIOError);
                 }
             }
-            p.youngsModulus = dem::rigid;
+            p.youngsModulus = granular::rigid;
             p.poissonsRatio = 0;
         }
         else
@@ -209,8 +209,8 @@ void Foam::slurry::dem::materialTable::readMaterials(const dictionary& dict)
 }
 
 
-Foam::slurry::dem::pairCoeffs
-Foam::slurry::dem::materialTable::readInteraction(const dictionary& d) const
+Foam::slurry::granular::pairCoeffs
+Foam::slurry::granular::materialTable::readInteraction(const dictionary& d) const
 {
     input::checkEntries(d, {"restitution", "friction", "rollingFriction"});
 
@@ -265,7 +265,7 @@ Foam::slurry::dem::materialTable::readInteraction(const dictionary& d) const
 }
 
 
-Foam::label Foam::slurry::dem::materialTable::findMaterial
+Foam::label Foam::slurry::granular::materialTable::findMaterial
 (
     const word& name
 ) const
@@ -281,7 +281,7 @@ Foam::label Foam::slurry::dem::materialTable::findMaterial
 }
 
 
-void Foam::slurry::dem::materialTable::readInteractions
+void Foam::slurry::granular::materialTable::readInteractions
 (
     const dictionary& dict
 )
@@ -484,7 +484,7 @@ void Foam::slurry::dem::materialTable::readInteractions
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::dem::materialTable::materialTable(const dictionary& dict)
+Foam::slurry::granular::materialTable::materialTable(const dictionary& dict)
 {
     readModels(dict);
     readMaterials(dict);
@@ -494,7 +494,7 @@ Foam::slurry::dem::materialTable::materialTable(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::slurry::dem::materialTable::index(const word& name) const
+Foam::label Foam::slurry::granular::materialTable::index(const word& name) const
 {
     const label i = findMaterial(name);
     if (i < 0)
@@ -508,7 +508,7 @@ Foam::label Foam::slurry::dem::materialTable::index(const word& name) const
 }
 
 
-Foam::scalar Foam::slurry::dem::materialTable::rayleighTimeStep
+Foam::scalar Foam::slurry::granular::materialTable::rayleighTimeStep
 (
     const label i,
     const scalar R
@@ -522,7 +522,7 @@ Foam::scalar Foam::slurry::dem::materialTable::rayleighTimeStep
             << " it needs a density and finite elastic moduli" << nl
             << exit(FatalError);
     }
-    return dem::rayleighTimeStep
+    return granular::rayleighTimeStep
     (
         R,
         m.density,
@@ -532,7 +532,7 @@ Foam::scalar Foam::slurry::dem::materialTable::rayleighTimeStep
 }
 
 
-Foam::scalar Foam::slurry::dem::materialTable::contactTime
+Foam::scalar Foam::slurry::granular::materialTable::contactTime
 (
     const label i, const scalar Ri, const scalar mi,
     const label j, const scalar Rj, const scalar mj,
@@ -549,7 +549,7 @@ Foam::scalar Foam::slurry::dem::materialTable::contactTime
 }
 
 
-void Foam::slurry::dem::materialTable::writeInfo(Ostream& os) const
+void Foam::slurry::granular::materialTable::writeInfo(Ostream& os) const
 {
     os  << "    normalModel     " << modelName(law_.normal) << nl
         << "    tangentialModel " << modelName(law_.tangential) << nl

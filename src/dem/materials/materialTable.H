@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::materialTable
+    Foam::slurry::granular::materialTable
 
 Description
     The DEM contact model of a case (constant/demProperties): which parts
@@ -107,8 +107,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_materialTable_H
-#define slurry_dem_materialTable_H
+#ifndef slurry_granular_materialTable_H
+#define slurry_granular_materialTable_H
 
 #include "contactLaw.H"
 #include "dictionary.H"
@@ -120,14 +120,14 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- Bulk properties of one material
 struct materialProperties
 {
     double density = 0;         //!< [kg/m^3]; 0: not given (walls only)
-    double youngsModulus = 0;   //!< [Pa]; dem::rigid if rigid
+    double youngsModulus = 0;   //!< [Pa]; granular::rigid if rigid
     double poissonsRatio = 0;   //!< [-]
 };
 
@@ -230,7 +230,7 @@ public:
         scalar rayleighTimeStep(const label i, const scalar R) const;
 
         //- Duration of an elastic Hertz impact between body i (radius Ri,
-        //  mass mi) and body j (use dem::rigid for a plane's radius and a
+        //  mass mi) and body j (use granular::rigid for a plane's radius and a
         //  wall's mass) at normal approach speed v
         scalar contactTime
         (
@@ -256,7 +256,7 @@ const word& modelName(rollingModel m);
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -13,6 +13,7 @@ Description
 
 #include <gtest/gtest.h>
 #include "contactLaw.H"
+#include "surfaceContact.H"
 
 #include <cmath>
 #include <iomanip>
@@ -23,8 +24,9 @@ Description
 namespace demTest
 {
 
-using namespace Foam::slurry::dem;
+using namespace Foam::slurry::granular;
 using Foam::slurry::vec3;
+using Foam::slurry::surfaceContact;
 
 //- Coefficients of a pair from the two materials' Y and nu
 inline pairCoeffs coeffs

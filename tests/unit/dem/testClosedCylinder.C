@@ -100,7 +100,7 @@ TEST(demClosedCylinder, bobWithItsEndFaceFromOutside)
             (dz > 0 && dr > 0) ? std::hypot(dr, dz)
           : (dz > 0) ? dz
           : (dr > 0) ? dr : std::max(dr, dz);
-        meshContact m[3];
+        surfaceContact m[3];
         const int n = W->contacts(x, R, m);
         if (!(exact < R))
         {
@@ -141,7 +141,7 @@ TEST(demClosedCylinder, cupWithItsBottomFromInside)
         " particleSide inside; extent (-0.002 1); material steel;"
     );
     const double R = 0.5e-3;
-    meshContact m[3];
+    surfaceContact m[3];
     {
         const vec3 x(0.0078, 0, -0.0018);
         ASSERT_EQ(W->contacts(x, R, m), 2);

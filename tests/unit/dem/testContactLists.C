@@ -8,8 +8,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demTestTools.H"
-#include "demPairContacts.H"
-#include "demWallContacts.H"
+#include "pairContactList.H"
+#include "wallContactList.H"
 
 #include <algorithm>
 #include <map>

@@ -14,7 +14,7 @@
 #include <sstream>
 
 using namespace Foam;
-using namespace Foam::slurry::dem;
+using namespace Foam::slurry::granular;
 using demTest::relErr;
 
 namespace

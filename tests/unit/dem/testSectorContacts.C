@@ -9,7 +9,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demTestTools.H"
-#include "demPairContacts.H"
+#include "pairContactList.H"
 #include "sectorImages.H"
 
 using namespace demTest;
@@ -17,7 +17,7 @@ using Foam::slurry::domainBox;
 using Foam::slurry::cellLinkedList;
 using Foam::slurry::sectorPeriodicity;
 using Foam::slurry::sectorImages;
-using Foam::slurry::dem::canonicalTurn;
+using Foam::slurry::granular::canonicalTurn;
 
 namespace
 {

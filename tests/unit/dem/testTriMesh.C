@@ -57,11 +57,11 @@ triMesh cube()
 }
 
 
-std::vector<meshContact> contacts(triMesh& m, const vec3& x, const double R)
+std::vector<surfaceContact> contacts(triMesh& m, const vec3& x, const double R)
 {
     std::vector<std::int32_t> tris;
     m.near(x, R, tris);
-    std::vector<meshContact> out;
+    std::vector<surfaceContact> out;
     m.sphereContacts(x, R, tris.data(), tris.size(), out);
     return out;
 }
@@ -130,7 +130,7 @@ TEST(demTriMesh, flatTessellationGivesOneContactAnywhere)
     double worstNormal = 0, worstDistance = 0;
     for (const vec3& x : spots)
     {
-        const std::vector<meshContact> c = contacts(m, x, R);
+        const std::vector<surfaceContact> c = contacts(m, x, R);
         ASSERT_EQ(c.size(), 1u) << "at " << x.transpose();
         worstNormal = std::max(worstNormal, (c[0].normal - vec3::UnitZ()).norm());
         worstDistance = std::max(worstDistance, std::fabs(c[0].distance - x[2]));
@@ -141,7 +141,7 @@ TEST(demTriMesh, flatTessellationGivesOneContactAnywhere)
     EXPECT_LT(worstDistance, 1e-15);
 
     // Face contacts use the analytic-plane arithmetic: exact
-    const std::vector<meshContact> c = contacts(m, vec3(0.31, 0.1, 0.07), R);
+    const std::vector<surfaceContact> c = contacts(m, vec3(0.31, 0.1, 0.07), R);
     ASSERT_EQ(c.size(), 1u);
     EXPECT_EQ(c[0].distance, 0.07);
     EXPECT_EQ(c[0].normal, vec3::UnitZ());
@@ -165,7 +165,7 @@ TEST(demTriMesh, convexRidgeAndVertexGiveOneContact)
     m.buildGrid(R + 0.01);
 
     // Above the ridge: one edge contact, normal straight up
-    std::vector<meshContact> c = contacts(m, vec3(0, 0.3, 0.14), R);
+    std::vector<surfaceContact> c = contacts(m, vec3(0, 0.3, 0.14), R);
     ASSERT_EQ(c.size(), 1u);
     EXPECT_NEAR(c[0].distance, 0.04, 1e-15);
     EXPECT_LT((c[0].normal - vec3::UnitZ()).norm(), 1e-14);
@@ -186,10 +186,10 @@ TEST(demTriMesh, concaveCornerGivesOneContactPerFace)
     const double R = 0.1;
     m.buildGrid(R + 0.02);
 
-    std::vector<meshContact> c = contacts(m, vec3(0.09, 0.08, 0.07), R);
+    std::vector<surfaceContact> c = contacts(m, vec3(0.09, 0.08, 0.07), R);
     ASSERT_EQ(c.size(), 3u);
     double sum = 0;
-    for (const meshContact& k : c)
+    for (const surfaceContact& k : c)
     {
         EXPECT_LT(k.feature, std::int64_t(m.nFaces())) << "not a face";
         sum += k.distance;
@@ -223,7 +223,7 @@ TEST(demTriMesh, shallowValleyOfATessellatedDrumIsOneContact)
     m.buildGrid(R + 0.01);
     EXPECT_TRUE(m.edgeActive(m.faceEdges(0)[1]));     // the valley: not flat
 
-    const std::vector<meshContact> c = contacts(m, vec3(0.001, 0, 0.095), R);
+    const std::vector<surfaceContact> c = contacts(m, vec3(0.001, 0, 0.095), R);
     ASSERT_EQ(c.size(), 1u);
     EXPECT_LT(c[0].feature, std::int64_t(m.nFaces()));
 }

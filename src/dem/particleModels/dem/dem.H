@@ -37,36 +37,8 @@ Description
     restarts, and saved in checkpoints as the state sets <set>.demContacts
     (the pairs with a history) and <set>.demWallContacts.
 
-    Memory order: by default the solver sorts the set by cell every
-    sortInterval steps (cutoff()).  With reorderInterval N > 0 the model
-    orders it itself instead: every N DEM steps (counted from the run's
-    first step and kept in checkpoints), at the start of the step, it
-    permutes the set into the row-major order of the search cells
-    (reorderOrder cell) or along a Hilbert curve through them (hilbert,
-    spatialOrder.H), skipping a permutation that changes nothing (a bed
-    at rest), and rebuilds the lists.  The step indices are fixed and the
-    order depends only on the positions and the previous order, so runs
-    stay independent of the thread count and restarts bit-identical.  (A
-    fixed interval, not the displacement-triggered rebuilds: those depend
-    on when the lists were last built, which a restart changes, and a
-    settled bed has none.)  A reordering changes which partner is the
-    first of a pair and so the order of the force sums: a reordered run
-    equals one without reordering up to round-off
-    (tests/regression/demRestart).  A set coupled to a fluid
-    (sphDemCoupling's fields on it) is not reordered by the model, as the
-    coupling keeps particle indices from before the DEM step to after it.
-
-    Which order is fastest (tests/benchmarks/dem, 1 thread, settled bed):
-    not the most local one.  At 45 000 spheres the pair sweep ran about
-    4 % slower in Hilbert order than in row-major cell order, and about
-    10 % faster in the bed's initial order, sorted by height; at 200 000,
-    Hilbert was 25 % slower than row-major and sorting by height no
-    better.  Partners in row-major order lie in a few bands a cell row
-    and a cell plane ahead that advance with the particle, which the
-    hardware prefetchers can follow, while the Hilbert curve's jumps are
-    irregular (the likely reason: the virtual machine of the measurements
-    has no hardware counters to confirm it).  Hence the default: no
-    reordering by the model.
+    Memory order: the solver's sorting by cell, or the model's own
+    reordering every reorderInterval DEM steps (demSearch.C).
 
     Integration: velocity Verlet (kick-drift-kick) of translation and
     rotation with gravity (rigidBodies.H); the damping and history
@@ -75,77 +47,24 @@ Description
     \f$ I = \tfrac25 m R^2 \f$.  A solver step is split into subSteps DEM
     steps (or, with 'auto', into as many as the time-step limit needs).
 
-    Time-step limit (printed at the start, with a warning when the DEM
-    step exceeds it):
-    \f[
-        \Delta t_{DEM} \le \min\left(f_R\,\Delta t_R,\;
-            t_c(v_{imp})/n_c\right)
-    \f]
-    with the Rayleigh step \f$ \Delta t_R \f$ of the smallest particle of
-    each material, the Hertz contact time \f$ t_c \f$ of the stiffest
-    pair (particle-particle and particle-wall) at the impact speed
-    \f$ v_{imp} \f$, \f$ f_R \f$ = rayleighFraction (EDEM guidance: 0.2 to
-    0.4) and \f$ n_c \f$ = stepsPerContact.  The default impact speed is
-    the largest of the particles' speed at the start, the free-fall speed
-    over the domain's height along gravity and the walls' speed.
+    Time-step limit: from the Rayleigh step and the Hertz contact time,
+    printed at the start with a warning when the DEM step exceeds it
+    (demTimeStep.C).
 
-    Coupled two-way, the drag on a sphere is that of its slip with the
-    liquid round it, and that liquid takes up the momentum the sphere
-    gains: the solids' impulse goes back to the liquid at the end of the
-    solver step, and within the step the drag sees the liquid's velocity
-    of the step's start less that share (semi-implicit exchange),
-    \f[
-        \mathbf{f} = \beta\,\big(\mathbf{u}_f
-            - M (\mathbf{v} - \mathbf{v}^0) - \mathbf{v}\big),
-        \qquad M = \frac{(1 - \varepsilon)\rho_s}{\varepsilon\rho_f}
-    \f]
-    with M the local mass ratio of solids to liquid (the fluid fraction
-    and the liquid's density at the sphere, from the coupling) and
-    \f$ \mathbf{v}^0 \f$ the sphere's velocity at the step's start.  The
-    slip then relaxes at the two-body rate \f$ \beta (1 + M)/m \f$ for
-    any step (the sub-steps resolve half of \f$ m/(\beta (1 + M)) \f$).
-    Held explicitly (M = 0) the slip would change by
-    \f$ e^{-a}(1 + M) - M \f$ per step (a = dt beta/m), unstable for
-    \f$ a > \ln((M + 1)/(M - 1)) \f$ when M > 1: dense, heavy solids
-    (above about 60 wt% of quartz in water), where an 80 wt% slurry in a
-    viscous liquid blew up in 50 steps.
+    Coupled two-way, the drag is exchanged semi-implicitly with the
+    liquid round each sphere (demIntegration.C).
 
     Rotational periodicity (the domain's rotationalPeriodicity in
-    sphDemProperties, a sector of S about an axis standing for the whole):
-    the particles live in the sector; one that drifts through a seam comes
-    back through the other, turned by a sector angle, with its velocity,
-    angular velocity and contact histories (pair and wall) turned with it,
-    and the lists are built again.  The pair search and sweep see the
-    images of the particles near the seams (sectorImages: positions,
-    velocities and angular velocities turned); a pair of a particle and
-    an image gives the particle its force and the image's source the
-    reaction turned back.  Contacts across a seam are kept by (id, id,
-    turn), so their histories survive the rebuilds as any other.  The
-    forces are always stored per pair and gathered (the one-thread
-    scatter would not turn the reactions): runs stay independent of the
-    thread count and restarts bit-identical.  The walls must map onto
-    themselves under the turn (cylinders about the axis, planes normal
-    to it); loadOnWall gives the whole wall's load (the components along
-    the axis times S), the wall loads written are the sector's.
-    Coupled, the fluid forces held over the solver step turn with a
-    wrapped particle, and its mean fluid force of the step goes back to
-    the coupling in the frame of the step's start.
+    sphDemProperties): the particles live in the sector, with images
+    across its seams (sectorImages) in the pair search and sweep
+    (demSector.C).
 
     Failure detection: an overlap beyond maxOverlap times the radius
     (smaller radius of a pair) stops the run (the solver then writes the
     last good state).
 
-    Post-processing (every writeInterval solver steps):
-      - postProcessing/<set>WallLoads/<startTime>/wallLoads.dat: force and
-        torque of the particles on each wall (torque about the wall's
-        centre, demWall.H, and its component along the motion axis) and
-        the number of contacts, averaged over the DEM steps since the
-        previous line;
-      - postProcessing/<set>Contacts/<startTime>/contacts.dat: at the
-        line's time, the number of particle-particle and particle-wall
-        contacts, the mean contact numbers, the largest overlap [m] and
-        overlap ratio, the kinetic energies and the number of list
-        builds.
+    Post-processing (every writeInterval solver steps): the wall loads
+    and the contact statistics (demOutput.C).
 
 Usage
     The set's entry in constant/sphDemProperties:
@@ -221,7 +140,15 @@ Usage
 
 SourceFiles
     dem.C
+    demSettings.C
+    demParticles.C
+    demWalls.C
+    demTimeStep.C
+    demSearch.C
+    demIntegration.C
     demSweeps.C
+    demSector.C
+    demOutput.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -230,10 +157,13 @@ SourceFiles
 
 #include "particleModel.H"
 #include "materialTable.H"
+#include "demSettings.H"
+#include "periodicImage.H"
+#include "demRecords.H"
 #include "contactKernel.H"
 #include "demWall.H"
-#include "demPairContacts.H"
-#include "demWallContacts.H"
+#include "pairContactList.H"
+#include "wallContactList.H"
 #include "sectorImages.H"
 #include "cellLinkedList.H"
 #include "IOdictionary.H"
@@ -248,10 +178,6 @@ namespace slurry
 namespace particleModels
 {
 
-//- The DEM library's namespace (the class below is also called dem)
-namespace demLib = Foam::slurry::dem;
-
-
 /*---------------------------------------------------------------------------*\
                              Class dem Declaration
 \*---------------------------------------------------------------------------*/
@@ -262,128 +188,37 @@ class dem
 {
 public:
 
-    //- Load of the particles on one wall (sums over DEM steps)
-    struct wallLoad
-    {
-        vec3 force = vec3::Zero();
-        vec3 torque = vec3::Zero();
-        double nContacts = 0;
-    };
+    // The records of the model (demRecords.H)
 
-    //- Fields of a fluid coupling on the set (null: absent): a force
-    //  held over the step ('fluidForce' [N]: pressure gradient), and a
-    //  drag beta (u_f - v) with beta ('dragCoefficient' [kg/s]) and u_f
-    //  ('fluidVelocity' [m/s]) held, evaluated with the particle's
-    //  velocity at every DEM step; the impulse of these fluid forces in
-    //  the solver step, over its length, goes to 'dragForce' [N] for the
-    //  fluid's reaction; 'fluidForceLast' keeps the fluid force of the
-    //  last DEM step (its second half-kick falls in the next step)
-    struct fluidLoad
-    {
-        const vec3* held = nullptr;
-        const double* beta = nullptr;
-        const vec3* fluidVelocity = nullptr;
-        vec3* meanDrag = nullptr;
-        vec3* last = nullptr;
-
-        //- Semi-implicit exchange: the local mass ratio of solids to
-        //  liquid M and the velocities at the solver step's start (null:
-        //  the liquid's velocity held)
-        const double* loading = nullptr;
-        const vec3* startVelocity = nullptr;
-    };
-
-    //- A wall (or one triangle of it) near a particle
-    struct wallCandidate
-    {
-        std::int32_t wall;
-        std::int32_t triangle;      //!< -1 for a plane or cylinder
-    };
-
-    //- Periodic images for small separations: a displacement whose
-    //  components are less than one box length (positions in the box)
-    //  folded to the nearest image by one comparison per axis, instead of
-    //  domainBox's rounding division (which any separation allows)
-    struct periodicImage
-    {
-        bool any = false;
-        bool axis[3] = {false, false, false};
-        double L[3] = {0, 0, 0};
-        double half[3] = {0, 0, 0};
-        double lo[3] = {0, 0, 0};
-        double hi[3] = {0, 0, 0};
-
-        explicit periodicImage(const domainBox& box)
-        {
-            for (int a = 0; a < box.dimension(); ++a)
-            {
-                axis[a] = box.periodic(a);
-                any = any || axis[a];
-                L[a] = box.length()[a];
-                half[a] = 0.5*L[a];
-                lo[a] = box.min()[a];
-                hi[a] = box.max()[a];
-            }
-        }
-
-        //- The nearest image of d (|d_a| < L_a)
-        void fold(vec3& d) const
-        {
-            for (int a = 0; a < 3; ++a)
-            {
-                if (axis[a])
-                {
-                    if (d[a] > half[a]) d[a] -= L[a];
-                    else if (d[a] < -half[a]) d[a] += L[a];
-                }
-            }
-        }
-
-        //- Back into the box after a move of less than a box length;
-        //  true if that was not enough (the caller wraps in full)
-        bool wrap(vec3& x) const
-        {
-            bool outside = false;
-            for (int a = 0; a < 3; ++a)
-            {
-                if (axis[a])
-                {
-                    if (x[a] >= hi[a]) x[a] -= L[a];
-                    else if (x[a] < lo[a]) x[a] += L[a];
-                    outside = outside || !(x[a] >= lo[a] && x[a] < hi[a]);
-                }
-            }
-            return outside;
-        }
-    };
-
-    //- What a listed pair needs that does not change between builds
-    //  (compact: the pair sweep streams it)
-    struct pairStatic
-    {
-        float gap;                  //!< |x_i - x_j| - R_i - R_j at the
-                                    //   build, rounded down [m]
-        std::uint32_t coeffs;       //!< index into the pair constants
-    };
+        typedef granular::wallLoad wallLoad;
+        typedef granular::fluidLoad fluidLoad;
+        typedef granular::wallCandidate wallCandidate;
+        typedef granular::bodyLoad bodyLoad;
+        typedef granular::pairStatic pairStatic;
 
 
 private:
 
+    //- The arrays of the particle sweep (demSweeps.C)
+    struct particleArrays;
+
+
     // Settings
 
         IOdictionary demDict_;
-        demLib::materialTable table_;
+        granular::materialTable table_;
+        const granular::demSettings settings_;
 
         //- The kernel's constants of every material pair (n x n)
-        std::vector<demLib::pairConstants> constants_;
-        std::vector<std::unique_ptr<demLib::demWall>> walls_;
+        std::vector<granular::pairConstants> constants_;
+        std::vector<std::unique_ptr<granular::demWall>> walls_;
 
         int dim_;
         bool periodic_;
-        periodicImage image_;
+        granular::periodicImage image_;
 
         //- Rotational periodicity of the domain (null: none) and the
-        //  images across its seams
+        //  images across its seams (of positive turns)
         std::shared_ptr<const sectorPeriodicity> sector_;
         std::unique_ptr<sectorImages> images_;
 
@@ -393,26 +228,6 @@ private:
         std::vector<vec3> imageV_;
         std::vector<vec3> imageW_;
 
-        //- DEM steps per solver step (0: auto)
-        label subSteps_;
-
-        scalar skinInput_;
-
-        //- DEM steps between reorderings (0: never)
-        label reorderInterval_;
-
-        //- Reorder along a Hilbert curve (else in row-major cell order)
-        bool reorderHilbert_;
-
-        scalar maxOverlap_;
-        scalar rayleighFraction_;
-        scalar stepsPerContact_;
-        scalar impactVelocityInput_;
-        label loadInterval_;
-
-        label defaultMaterial_;
-        scalar defaultRadius_;
-
 
     // Derived at the start
 
@@ -421,7 +236,7 @@ private:
         scalar skin_;
         scalar cellSize_;
 
-        //- Whether the model reorders its set (reorderInterval_ > 0 and
+        //- Whether the model reorders its set (reorderInterval > 0 and
         //  no coupling on the set)
         bool reorderSelf_;
 
@@ -440,8 +255,8 @@ private:
     // Contact search
 
         std::unique_ptr<cellLinkedList> cells_;
-        demLib::pairContactList pairs_;
-        demLib::wallContactList wallContacts_;
+        granular::pairContactList pairs_;
+        granular::wallContactList wallContacts_;
 
         std::vector<std::size_t> candStart_;
         std::vector<wallCandidate> cands_;
@@ -472,11 +287,6 @@ private:
         std::vector<vec3> startVelocity_;
 
         //- Force and torque sums of the pair sweep
-        struct bodyLoad
-        {
-            vec3 F;
-            vec3 T;
-        };
         std::vector<bodyLoad> sums_;
 
 
@@ -493,7 +303,7 @@ private:
         std::vector<vec3> pairForce_;
         std::vector<vec3> pairTorqueI_;
         std::vector<vec3> pairTorqueJ_;
-        std::vector<std::vector<demLib::wallContactRecord>> wallBuffers_;
+        std::vector<std::vector<granular::wallContactRecord>> wallBuffers_;
 
         std::size_t nPairContacts_;
         double maxPairOverlap_;
@@ -525,97 +335,211 @@ private:
 
     // Private member functions
 
-        void readSettings();
-        void makeWalls();
+        // Set-up (dem.C, demParticles.C)
 
-        //- Check and complete the per-particle fields at the start
-        void initialiseParticles();
+            //- The kernel's constants of every material pair
+            void makePairConstants();
 
-        //- Time-step estimates (Rayleigh, Hertz)
-        void estimateTimeStep();
+            //- The fields of the set
+            void addFields();
 
-        //- Pose of every wall at time t (pose_)
-        void placeWalls(const scalar t);
+            //- Check and complete the per-particle fields at the start
+            void initialiseParticles();
 
-        //- The reference-frame position of x seen by wall w
-        vec3 toReference(const label w, const vec3& x) const
-        {
-            const wallMotion::pose& p = pose_[w];
-            if (!walls_[w]->moving())
+            //- Radii, their defaults and materials of the particles
+            void checkParticles();
+
+            //- Skin and search cells from the radii
+            void sizeSearch();
+
+
+        // Walls (demWalls.C)
+
+            void makeWalls();
+
+            //- Levers of the walls' displacement bound, search grids
+            void measureWalls();
+
+            //- Pose of every wall at time t (pose_)
+            void placeWalls(const scalar t);
+
+            //- The reference-frame position of x seen by wall w
+            vec3 toReference(const label w, const vec3& x) const
             {
-                return x;
+                const wallMotion::pose& p = pose_[w];
+                if (!walls_[w]->moving())
+                {
+                    return x;
+                }
+                return
+                    p.rotation.transpose()*(x - p.origin)
+                  + walls_[w]->motion().origin();
             }
-            return
-                p.rotation.transpose()*(x - p.origin)
-              + walls_[w]->motion().origin();
-        }
 
-        //- Rebuild the pair list, the wall candidates and the per-particle
-        //  constants; reindexed: the set was reordered or reloaded
-        void rebuild(const bool reindexed);
+            void buildWallCandidates();
 
-        //- Rotational periodicity (demSector.C): bring every particle into
-        //  the sector, its vectors turned with it (the start)
-        void wrapIntoSector();
+            //- Whether a wall and a particle together may have closed the
+            //  skin (dMax: the particles' largest displacement)
+            bool wallsNeedRebuild(const double dMax) const;
 
-        //- The vector fields of the set that turn with a wrapped
-        //  particle: velocity, angular velocity and the coupling's held
-        //  ones (looked up once, before a particle loop)
-        std::vector<vec3*> turningFields();
+            //- The wall loads and the deepest wall contact of the sweep;
+            //  the loads summed when dt > 0
+            void sumWallLoads(const scalar dt);
 
-        //- A particle wrapped by k sector angles in a drift: its vectors
-        //  (fields of turningFields()) turned with it
-        void turnParticle
-        (
-            const std::size_t i,
-            const int k,
-            const std::vector<vec3*>& fields
-        );
 
-        //- After a drift in which particles wrapped: their contact
-        //  histories re-keyed and turned
-        void turnHistories();
+        // Time step (demTimeStep.C)
 
-        //- At the solver step's end: the mean fluid force of the step
-        //  back into the frame of the step's start (the coupling spreads
-        //  it round the positions of then)
-        void turnDragToStepStart();
+            //- Time-step estimates (Rayleigh, Hertz)
+            void estimateTimeStep();
 
-        void buildWallCandidates();
+            //- Impact speed without an input: the particles' vMax, free
+            //  fall over the domain and the walls' speeds
+            double defaultImpactVelocity(const double vMax) const;
 
-        //- Permute the set into the order of the search cells and rebuild
-        //  (nothing if the order is unchanged)
-        void reorder();
+            //- Rayleigh step and Hertz contact time of the smallest
+            //  particle of each material (Rm: VGREAT if absent)
+            void contactLimits(const std::vector<double>& Rm);
 
-        //- Threads of the sweeps: all, or one below neighbourThreshold
-        //  particles
-        int nThreads() const;
+            //- DEM steps in a solver step of dt
+            label subStepsFor(const scalar dt);
 
-        //- Gravity as the force, no torque: the start of a force sum
-        //- The coupling's fields on the set
-        fluidLoad fluidLoads();
+            //- The DEM step against its limit (a warning)
+            void checkStepLimit() const;
 
-        void resetForces();
 
-        //- Overlap ratio of the deepest contact (pair or wall) and its
-        //  description
-        double deepestContact(std::string& where) const;
+        // Contact search (demSearch.C)
 
-        //- Forces and torques at the current positions (and wall poses);
-        //  dt advances the histories (0: evaluation only); kick: the
-        //  second half kick of the step
-        void computeForces(const scalar dt, const bool kick);
+            //- Rebuild the pair list, the wall candidates and the
+            //  per-particle constants; reindexed: the set was reordered
+            //  or reloaded
+            void rebuild(const bool reindexed);
 
-        //- Pair sweep (demSweeps.C)
-        void pairSweep(const scalar dt);
+            void makeCells();
 
-        //- Gather, wall contacts and second half kick (demSweeps.C)
-        void particleSweep(const scalar dt, const bool kick);
+            //- Masses and inverse masses and inertias (and the images'
+            //  masses)
+            void setMasses();
 
-        //- One DEM step from time_ to t1 = time_ + h
-        void step(const scalar t1, const scalar h);
+            //- Material pair and gap at the build of every listed pair
+            void setPairStatics(const vec3* xAll, const double* Rall);
 
-        void writePostProcessing(const scalar t);
+            //- Permute the set into the order of the search cells and
+            //  rebuild (nothing if the order is unchanged)
+            void reorder();
+
+
+        // Rotational periodicity (demSector.C)
+
+            //- Bring every particle into the sector, its vectors turned
+            //  with it (the start)
+            void wrapIntoSector();
+
+            //- The vector fields of the set that turn with a wrapped
+            //  particle: velocity, angular velocity and the coupling's
+            //  held ones (looked up once, before a particle loop)
+            std::vector<vec3*> turningFields();
+
+            //- A particle wrapped by k sector angles in a drift: its
+            //  vectors (fields of turningFields()) turned with it
+            void turnParticle
+            (
+                const std::size_t i,
+                const int k,
+                const std::vector<vec3*>& fields
+            );
+
+            //- After a drift in which particles wrapped: their contact
+            //  histories re-keyed and turned
+            void turnHistories();
+
+            //- At the solver step's end: the mean fluid force of the step
+            //  back into the frame of the step's start (the coupling
+            //  spreads it round the positions of then)
+            void turnDragToStepStart();
+
+
+        // Integration (demIntegration.C)
+
+            //- The coupling's fields on the set
+            fluidLoad fluidLoads();
+
+            //- Coupled: the mass ratios and start velocities of the step
+            void beginCoupledStep();
+
+            void resetForces();
+
+            //- Forces and torques at the current positions (and wall
+            //  poses); dt advances the histories (0: evaluation only);
+            //  kick: the second half kick of the step
+            void computeForces(const scalar dt, const bool kick);
+
+            //- First half kick and drift over h, the force sums started;
+            //  the largest squared displacement since the build, and
+            //  whether a particle wrapped into the sector
+            bool kickAndDrift(const scalar h, double& maxDisp2);
+
+            //- One DEM step from time_ to t1 = time_ + h
+            void step(const scalar t1, const scalar h);
+
+
+        // Sweeps (demSweeps.C)
+
+            //- Threads of the sweeps: all, or one below
+            //  neighbourThreshold particles
+            int nThreads() const;
+
+            //- Pair sweep
+            void pairSweep(const scalar dt);
+
+            //- Gather, wall contacts and second half kick
+            void particleSweep(const scalar dt, const bool kick);
+
+            //- The pair forces on particle p (and on its images) added
+            //  to its sums
+            void gatherPairs
+            (
+                const particleArrays& a,
+                const std::size_t p,
+                vec3& Fp,
+                vec3& Tp
+            ) const;
+
+            //- The contacts of particle p with its candidate walls
+            //  appended to buf
+            void findWallContacts
+            (
+                const particleArrays& a,
+                const std::size_t p,
+                std::vector<granular::wallContactRecord>& buf,
+                std::vector<std::int32_t>& tris,
+                std::vector<surfaceContact>& found
+            ) const;
+
+            //- The forces of the wall contacts buf[r0 ..) of particle p
+            //  (their histories advanced by dt) added to its sums
+            void wallForces
+            (
+                const particleArrays& a,
+                const std::size_t p,
+                std::vector<granular::wallContactRecord>& buf,
+                const std::size_t r0,
+                const scalar dt,
+                vec3& Fp,
+                vec3& Tp
+            ) const;
+
+
+        // Output (demOutput.C)
+
+            //- Overlap ratio of the deepest contact (pair or wall) and its
+            //  description
+            double deepestContact(std::string& where) const;
+
+            void writePostProcessing(const scalar t);
+            void writeWallLoads(const scalar t);
+            void writeContacts(const scalar t);
+            void writeSearchInfo(Ostream& os) const;
+            void writeTimeStepInfo(Ostream& os) const;
 
 
 public:
@@ -636,9 +560,9 @@ public:
 
     // Member functions
 
-        const demLib::materialTable& materials() const { return table_; }
-        const demLib::pairContactList& pairs() const { return pairs_; }
-        const demLib::wallContactList& wallContacts() const
+        const granular::materialTable& materials() const { return table_; }
+        const granular::pairContactList& pairs() const { return pairs_; }
+        const granular::wallContactList& wallContacts() const
         {
             return wallContacts_;
         }

@@ -7,7 +7,6 @@
 #include "Time.H"
 #include "triSurface.H"
 #include "FlatOutput.H"
-#include "Vector2D.H"
 #include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -23,9 +22,122 @@ Foam::slurry::vec3 toVec3(const Foam::vector& v)
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::slurry::granular::demWall::readSurface
+(
+    const dictionary& dict,
+    const Time& runTime
+)
+{
+    shape_ = shapeType::triSurface;
+    input::checkEntries(dict, {"type", "file", "scale", "material", "motion"});
+    surfaceMotion_.reset(new wallMotion(dict));
+
+    file_ = dict.get<fileName>("file", keyType::LITERAL);
+    file_.expand();
+    if (!file_.isAbsolute())
+    {
+        file_ = runTime.path()/runTime.constant()/"triSurface"/file_;
+    }
+    if (dict.found("scale", keyType::LITERAL))
+    {
+        scale_ = input::readPositive(dict, "scale", "scale factor [-]");
+    }
+    if (!isFile(file_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'file' in dictionary " << dict.name()
+            << ": the surface file " << file_ << " does not exist"
+            << " (a relative name is looked up in constant/triSurface)"
+            << nl << exit(FatalIOError);
+    }
+
+    const triSurface surf(file_);
+    std::vector<vec3> pts;
+    pts.reserve(surf.points().size());
+    for (const point& p : surf.points())
+    {
+        pts.push_back(scale_*toVec3(p));
+    }
+    std::vector<triMesh::face> tris;
+    tris.reserve(surf.size());
+    for (const labelledTri& t : surf)
+    {
+        tris.push_back({std::int32_t(t[0]), std::int32_t(t[1]), std::int32_t(t[2])});
+    }
+    try
+    {
+        mesh_.reset(new triMesh(std::move(pts), std::move(tris)));
+    }
+    catch (const std::exception& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Surface " << file_ << " of wall '" << name_ << "': "
+            << err.what() << nl << exit(FatalIOError);
+    }
+
+    torqueCentre0_ =
+        surfaceMotion_->moving()
+      ? surfaceMotion_->origin()
+      : vec3(0.5*(mesh_->boundsMin() + mesh_->boundsMax()));
+}
+
+
+void Foam::slurry::granular::demWall::makeAnalytic
+(
+    const dictionary& dict,
+    const domainBox& domain
+)
+{
+    // It checks its own entries (the DEM ones removed, particleSide spelt
+    // as the library's fluidSide)
+    dictionary geomDict(dict);
+    geomDict.remove("material");
+    if (geomDict.found("particleSide", keyType::LITERAL))
+    {
+        if (geomDict.found("fluidSide", keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Dictionary " << dict.name() << " gives both"
+                << " 'particleSide' and 'fluidSide': give one" << nl
+                << exit(FatalIOError);
+        }
+        geomDict.changeKeyword(keyType("particleSide"), keyType("fluidSide"));
+    }
+    analytic_ = slurry::wall::New(name_, geomDict, domain);
+    plane_ = dynamic_cast<const planeWall*>(analytic_.get());
+    cylinder_ = dynamic_cast<const cylinderWall*>(analytic_.get());
+    shape_ = plane_ ? shapeType::plane : shapeType::cylinder;
+    torqueCentre0_ = analytic_->torqueCentre();
+
+    // A rotation about the plane's normal or the cylinder's own axis
+    // leaves the wall where it is
+    const wallMotion& m = analytic_->motion();
+    if (m.moving())
+    {
+        const vec3& a = m.axis();
+        if (plane_)
+        {
+            rotationInvariant_ =
+                std::abs(std::abs(a.dot(plane_->normal())) - 1) < 1e-12;
+        }
+        else
+        {
+            const vec3& axis = cylinder_->axis();
+            const vec3 d = m.origin() - cylinder_->centre();
+            rotationInvariant_ =
+                std::abs(std::abs(a.dot(axis)) - 1) < 1e-12
+             && (d - d.dot(axis)*axis).norm()
+              < 1e-12*max(cylinder_->radius(), SMALL);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::dem::demWall::demWall
+Foam::slurry::granular::demWall::demWall
 (
     const word& name,
     const dictionary& dict,
@@ -37,15 +149,8 @@ Foam::slurry::dem::demWall::demWall
     name_(name),
     shape_(shapeType::plane),
     material_(-1),
-    point_(vec3::Zero()),
-    normal_(vec3::UnitZ()),
-    centre_(vec3::Zero()),
-    axis_(vec3::UnitZ()),
-    radius_(0),
-    inside_(true),
-    closed_(false),
-    a0_(0),
-    a1_(0),
+    plane_(nullptr),
+    cylinder_(nullptr),
     scale_(1),
     rotationInvariant_(false),
     torqueCentre0_(vec3::Zero())
@@ -77,131 +182,24 @@ Foam::slurry::dem::demWall::demWall
 
     if (type == "triSurface")
     {
-        shape_ = shapeType::triSurface;
-        input::checkEntries(dict, {"type", "file", "scale", "material", "motion"});
-        surfaceMotion_.reset(new wallMotion(dict));
-
-        file_ = dict.get<fileName>("file", keyType::LITERAL);
-        file_.expand();
-        if (!file_.isAbsolute())
-        {
-            file_ = runTime.path()/runTime.constant()/"triSurface"/file_;
-        }
-        if (dict.found("scale", keyType::LITERAL))
-        {
-            scale_ = input::readPositive(dict, "scale", "scale factor [-]");
-        }
-        if (!isFile(file_))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'file' in dictionary " << dict.name()
-                << ": the surface file " << file_ << " does not exist"
-                << " (a relative name is looked up in constant/triSurface)"
-                << nl << exit(FatalIOError);
-        }
-
-        const triSurface surf(file_);
-        std::vector<vec3> pts;
-        pts.reserve(surf.points().size());
-        for (const point& p : surf.points())
-        {
-            pts.push_back(scale_*toVec3(p));
-        }
-        std::vector<triMesh::face> tris;
-        tris.reserve(surf.size());
-        for (const labelledTri& t : surf)
-        {
-            tris.push_back({std::int32_t(t[0]), std::int32_t(t[1]), std::int32_t(t[2])});
-        }
-        try
-        {
-            mesh_.reset(new triMesh(std::move(pts), std::move(tris)));
-        }
-        catch (const std::exception& err)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Surface " << file_ << " of wall '" << name_ << "': "
-                << err.what() << nl << exit(FatalIOError);
-        }
-
-        torqueCentre0_ =
-            surfaceMotion_->moving()
-          ? surfaceMotion_->origin()
-          : vec3(0.5*(mesh_->boundsMin() + mesh_->boundsMax()));
-        return;
-    }
-
-    // An analytic wall of the geometry library: it checks its own entries
-    // (the DEM ones removed, particleSide spelt as the library's fluidSide)
-    dictionary geomDict(dict);
-    geomDict.remove("material");
-    if (geomDict.found("particleSide", keyType::LITERAL))
-    {
-        if (geomDict.found("fluidSide", keyType::LITERAL))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Dictionary " << dict.name() << " gives both"
-                << " 'particleSide' and 'fluidSide': give one" << nl
-                << exit(FatalIOError);
-        }
-        geomDict.changeKeyword(keyType("particleSide"), keyType("fluidSide"));
-    }
-    analytic_ = slurry::wall::New(name, geomDict, domain);
-
-    if (type == "plane")
-    {
-        shape_ = shapeType::plane;
-        point_ = toVec3(dict.get<vector>("point"));
-        normal_ = toVec3(dict.get<vector>("normal")).normalized();
+        readSurface(dict, runTime);
     }
     else
     {
-        shape_ = shapeType::cylinder;
-        centre_ = toVec3(dict.get<vector>("centre"));
-        axis_ = toVec3(dict.get<vector>("axis")).normalized();
-        radius_ = dict.get<scalar>("radius");
-        inside_ = (geomDict.get<word>("fluidSide") == "inside");
-        if (dict.found("extent"))
-        {
-            // (checked by the geometry library's cylinder)
-            const Vector2D<scalar> e = dict.get<Vector2D<scalar>>("extent");
-            closed_ = true;
-            a0_ = e.x();
-            a1_ = e.y();
-        }
-    }
-    torqueCentre0_ = analytic_->torqueCentre();
-
-    // A rotation about the plane's normal or the cylinder's own axis
-    // leaves the wall where it is
-    const wallMotion& m = analytic_->motion();
-    if (m.moving())
-    {
-        const vec3& a = m.axis();
-        if (shape_ == shapeType::plane)
-        {
-            rotationInvariant_ = std::abs(std::abs(a.dot(normal_)) - 1) < 1e-12;
-        }
-        else
-        {
-            const vec3 d = m.origin() - centre_;
-            rotationInvariant_ =
-                std::abs(std::abs(a.dot(axis_)) - 1) < 1e-12
-             && (d - d.dot(axis_)*axis_).norm() < 1e-12*max(radius_, SMALL);
-        }
+        makeAnalytic(dict, domain);
     }
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-const Foam::slurry::wallMotion& Foam::slurry::dem::demWall::motion() const
+const Foam::slurry::wallMotion& Foam::slurry::granular::demWall::motion() const
 {
     return surfaceMotion_ ? *surfaceMotion_ : analytic_->motion();
 }
 
 
-double Foam::slurry::dem::demWall::displacement
+double Foam::slurry::granular::demWall::displacement
 (
     const wallMotion::pose& a,
     const wallMotion::pose& b,
@@ -218,7 +216,7 @@ double Foam::slurry::dem::demWall::displacement
 }
 
 
-void Foam::slurry::dem::demWall::surface
+void Foam::slurry::granular::demWall::surface
 (
     std::vector<vec3>& points,
     std::vector<std::vector<label>>& faces
@@ -238,7 +236,7 @@ void Foam::slurry::dem::demWall::surface
 }
 
 
-void Foam::slurry::dem::demWall::writeInfo
+void Foam::slurry::granular::demWall::writeInfo
 (
     Ostream& os,
     const materialTable& table
@@ -261,13 +259,14 @@ void Foam::slurry::dem::demWall::writeInfo
     else
     {
         analytic_->writeInfo(os);
-        if (shape_ == shapeType::cylinder)
+        if (cylinder_)
         {
-            os  << " (particles " << (inside_ ? "inside" : "outside");
-            if (closed_)
+            os  << " (particles "
+                << (cylinder_->fluidInside() ? "inside" : "outside");
+            if (cylinder_->closed())
             {
-                os  << ", closed at " << a0_ << " and " << a1_
-                    << " along the axis";
+                os  << ", closed at " << cylinder_->a0() << " and "
+                    << cylinder_->a1() << " along the axis";
             }
             os  << ")";
         }

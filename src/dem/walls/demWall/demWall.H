@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::demWall
+    Foam::slurry::granular::demWall
 
 Description
     A wall of the DEM model (the 'walls' dictionary of constant/
@@ -29,6 +29,8 @@ Description
       - triSurface: the contacts of triMesh (faces, edges and vertices,
         each touched feature once, two-sided).
     A particle of radius R touches when d < R; the overlap is R - d.  The
+    plane and the cylinder are those of the geometry library (planeWall,
+    cylinderWall: their signed distances and sphere contacts).  The
     effective radius of a wall contact is the particle's (the wall is flat
     on the particle's scale, as in LIGGGHTS' primitive and mesh walls).
 
@@ -81,10 +83,11 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demWall_H
-#define slurry_dem_demWall_H
+#ifndef slurry_granular_demWall_H
+#define slurry_granular_demWall_H
 
-#include "wall.H"
+#include "planeWall.H"
+#include "cylinderWall.H"
 #include "demTriMesh.H"
 #include "materialTable.H"
 
@@ -96,7 +99,7 @@ class Time;
 
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 /*---------------------------------------------------------------------------*\
@@ -118,25 +121,14 @@ private:
         shapeType shape_;
         label material_;
 
-        //- The analytic wall of the geometry library (plane, cylinder)
+        //- The analytic wall of the geometry library (plane, cylinder),
+        //  and the one of its two kinds it is (the other null)
         autoPtr<slurry::wall> analytic_;
+        const planeWall* plane_;
+        const cylinderWall* cylinder_;
 
         //- The motion of a triSurface wall
         std::unique_ptr<wallMotion> surfaceMotion_;
-
-        // Plane
-        vec3 point_;
-        vec3 normal_;
-
-        // Cylinder; closed by flat ends at the axial coordinates a0, a1
-        // from the centre (extent) or infinite
-        vec3 centre_;
-        vec3 axis_;
-        double radius_;
-        bool inside_;
-        bool closed_;
-        double a0_;
-        double a1_;
 
         // triSurface
         fileName file_;
@@ -147,6 +139,15 @@ private:
         bool rotationInvariant_;
 
         vec3 torqueCentre0_;
+
+
+    // Private member functions
+
+        //- Read the triSurface wall's file and motion
+        void readSurface(const dictionary& dict, const Time& runTime);
+
+        //- The analytic wall of the geometry library, from the DEM entries
+        void makeAnalytic(const dictionary& dict, const domainBox& domain);
 
 
 public:
@@ -184,17 +185,10 @@ public:
         //  on the particles' side
         double distance(const vec3& x0) const
         {
-            if (shape_ == shapeType::plane)
-            {
-                return (x0 - point_).dot(normal_);
-            }
-            if (closed_)
-            {
-                return analytic_->signedDistance0(x0);
-            }
-            const vec3 d = x0 - centre_;
-            const double r = (d - d.dot(axis_)*axis_).norm();
-            return inside_ ? radius_ - r : r - radius_;
+            return
+                plane_
+              ? plane_->signedDistance0(x0)
+              : cylinder_->signedDistance0(x0);
         }
 
         //- The contacts of the sphere (x0, R) with a plane or cylinder
@@ -205,126 +199,12 @@ public:
         //  4); with the particles inside (a cup with its bottom) every
         //  face within reach, side and ends, each a contact (a sphere in
         //  the corner touches both)
-        int contacts(const vec3& x0, const double R, meshContact* c) const
+        int contacts(const vec3& x0, const double R, surfaceContact* c) const
         {
-            if (shape_ == shapeType::plane || !closed_)
-            {
-                return contact(x0, R, c[0]) ? 1 : 0;
-            }
-            const vec3 d = x0 - centre_;
-            const double a = d.dot(axis_);
-            const vec3 rv = d - a*axis_;
-            const double r = rv.norm();
-            const vec3 u = r > 0 ? vec3(rv/r) : vec3(vec3::Zero());
-            int n = 0;
-            if (inside_)
-            {
-                if (r > 0 && radius_ - r < R && a > a0_ && a < a1_)
-                {
-                    c[n].feature = 0;
-                    c[n].distance = radius_ - r;
-                    c[n].normal = -u;
-                    c[n].point = x0 + c[n].distance*u;
-                    ++n;
-                }
-                if (a - a0_ < R && r < radius_)
-                {
-                    c[n].feature = 1;
-                    c[n].distance = a - a0_;
-                    c[n].normal = axis_;
-                    c[n].point = x0 - c[n].distance*axis_;
-                    ++n;
-                }
-                if (a1_ - a < R && r < radius_)
-                {
-                    c[n].feature = 2;
-                    c[n].distance = a1_ - a;
-                    c[n].normal = -axis_;
-                    c[n].point = x0 + c[n].distance*axis_;
-                    ++n;
-                }
-                return n;
-            }
-
-            // Outside the solid: the nearest point of its surface
-            const double da = std::max(a0_ - a, a - a1_);
-            const double dr = r - radius_;
-            meshContact& m = c[0];
-            if (da <= 0)
-            {
-                // Beside it (or in it: the nearer of side and faces)
-                if (dr >= da || !(r > 0))
-                {
-                    m.feature = 0;
-                    m.distance = dr;
-                    m.normal = u;
-                }
-                else
-                {
-                    const bool low = (a - a0_ < a1_ - a);
-                    m.feature = low ? 1 : 2;
-                    m.distance = da;
-                    m.normal = low ? vec3(-axis_) : axis_;
-                }
-            }
-            else if (dr <= 0)
-            {
-                // Over an end face
-                const bool low = (a < a0_);
-                m.feature = low ? 1 : 2;
-                m.distance = da;
-                m.normal = low ? vec3(-axis_) : axis_;
-            }
-            else
-            {
-                // Off a rim edge
-                const bool low = (a < a0_);
-                const vec3 e =
-                    centre_ + (low ? a0_ : a1_)*axis_ + radius_*u;
-                const vec3 t = x0 - e;
-                m.feature = low ? 3 : 4;
-                m.distance = t.norm();
-                m.normal = t/m.distance;
-            }
-            if (!(m.distance < R))
-            {
-                return 0;
-            }
-            m.point = x0 - m.distance*m.normal;
-            return 1;
-        }
-
-        //- Contact of the sphere (x0, R) with a plane or cylinder: true
-        //  if touching (distance < R), with c filled
-        bool contact(const vec3& x0, const double R, meshContact& c) const
-        {
-            if (shape_ == shapeType::plane)
-            {
-                const double d = (x0 - point_).dot(normal_);
-                if (!(d < R))
-                {
-                    return false;
-                }
-                c.feature = 0;
-                c.distance = d;
-                c.normal = normal_;
-                c.point = x0 - d*normal_;
-                return true;
-            }
-            const vec3 d = x0 - centre_;
-            const vec3 rv = d - d.dot(axis_)*axis_;
-            const double r = rv.norm();
-            const double dist = inside_ ? radius_ - r : r - radius_;
-            if (!(dist < R) || !(r > 0))
-            {
-                return false;
-            }
-            const vec3 u = rv/r;
-            c.feature = 0;
-            c.distance = dist;
-            c.normal = inside_ ? vec3(-u) : u;
-            c.point = x0 - dist*c.normal;
-            return true;
+            return
+                plane_
+              ? plane_->sphereContacts(x0, R, c)
+              : cylinder_->sphereContacts(x0, R, c);
         }
 
         //- Largest displacement of the wall's geometry near the particles
@@ -353,7 +233,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

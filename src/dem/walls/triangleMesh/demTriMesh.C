@@ -47,7 +47,7 @@ void makeRows
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::slurry::dem::triMesh::makeTopology()
+void Foam::slurry::granular::triMesh::makeTopology()
 {
     const std::size_t nF = faces_.size();
 
@@ -134,9 +134,9 @@ void Foam::slurry::dem::triMesh::makeTopology()
 }
 
 
-bool Foam::slurry::dem::triMesh::hasKey
+bool Foam::slurry::granular::triMesh::hasKey
 (
-    const std::vector<meshContact>& out,
+    const std::vector<surfaceContact>& out,
     const std::size_t first,
     const std::size_t last,
     const std::int64_t key
@@ -155,7 +155,7 @@ bool Foam::slurry::dem::triMesh::hasKey
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::dem::triMesh::triMesh
+Foam::slurry::granular::triMesh::triMesh
 (
     std::vector<vec3> points,
     std::vector<face> faces
@@ -224,7 +224,7 @@ Foam::slurry::dem::triMesh::triMesh
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-std::size_t Foam::slurry::dem::triMesh::nOpenEdges() const
+std::size_t Foam::slurry::granular::triMesh::nOpenEdges() const
 {
     std::size_t n = 0;
     for (std::size_t e = 0; e < edges_.size(); ++e)
@@ -235,7 +235,7 @@ std::size_t Foam::slurry::dem::triMesh::nOpenEdges() const
 }
 
 
-std::size_t Foam::slurry::dem::triMesh::nNonManifoldEdges() const
+std::size_t Foam::slurry::granular::triMesh::nNonManifoldEdges() const
 {
     std::size_t n = 0;
     for (std::size_t e = 0; e < edges_.size(); ++e)
@@ -246,7 +246,7 @@ std::size_t Foam::slurry::dem::triMesh::nNonManifoldEdges() const
 }
 
 
-std::int64_t Foam::slurry::dem::triMesh::featureKey
+std::int64_t Foam::slurry::granular::triMesh::featureKey
 (
     const std::size_t f,
     const triFeature feature
@@ -267,7 +267,7 @@ std::int64_t Foam::slurry::dem::triMesh::featureKey
 }
 
 
-void Foam::slurry::dem::triMesh::buildGrid
+void Foam::slurry::granular::triMesh::buildGrid
 (
     const double margin,
     const std::size_t maxCells
@@ -367,7 +367,7 @@ void Foam::slurry::dem::triMesh::buildGrid
 }
 
 
-void Foam::slurry::dem::triMesh::near
+void Foam::slurry::granular::triMesh::near
 (
     const vec3& x,
     const double r,
@@ -408,13 +408,13 @@ void Foam::slurry::dem::triMesh::near
 }
 
 
-void Foam::slurry::dem::triMesh::sphereContacts
+void Foam::slurry::granular::triMesh::sphereContacts
 (
     const vec3& x,
     const double R,
     const std::int32_t* tris,
     const std::size_t nTris,
-    std::vector<meshContact>& out
+    std::vector<surfaceContact>& out
 ) const
 {
     const std::size_t first = out.size();
@@ -429,7 +429,7 @@ void Foam::slurry::dem::triMesh::sphereContacts
         const triClosest cl =
             closestPointOnTriangle(x, a, points_[t[1]], points_[t[2]]);
 
-        meshContact m;
+        surfaceContact m;
         if (cl.feature == triFeature::face)
         {
             // Through the plane of the face: the same arithmetic as an
@@ -586,7 +586,7 @@ void Foam::slurry::dem::triMesh::sphereContacts
     std::sort
     (
         out.begin() + first, out.end(),
-        [](const meshContact& a, const meshContact& b)
+        [](const surfaceContact& a, const surfaceContact& b)
         {
             return a.feature < b.feature;
         }

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::triMesh
+    Foam::slurry::granular::triMesh
 
 Description
     A triangulated wall for DEM contacts (read from STL/OBJ by the
@@ -41,7 +41,7 @@ Description
     Every contact carries the key of its feature (face f: f; edge e:
     nFaces + e; vertex v: nFaces + nEdges + v), by which the DEM model keeps
     its tangential history; a contact that moves to a neighbouring feature
-    inherits the history (see demWallContacts.H).
+    inherits the history (see wallContactList.H).
 
     Search grid: cells of width h >= margin over the bounding box grown by
     the margin; a triangle is listed in every cell whose centre is within
@@ -54,10 +54,11 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demTriMesh_H
-#define slurry_dem_demTriMesh_H
+#ifndef slurry_granular_demTriMesh_H
+#define slurry_granular_demTriMesh_H
 
 #include "demTriangle.H"
+#include "surfaceContact.H"
 
 #include <array>
 #include <cstdint>
@@ -67,18 +68,8 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
-
-//- One contact of a sphere with a triangulated surface
-struct meshContact
-{
-    std::int64_t feature = 0;       //!< key of the feature (see triMesh)
-    vec3 point = vec3::Zero();      //!< closest point on the surface
-    vec3 normal = vec3::UnitZ();    //!< unit, from the surface to the centre
-    double distance = 0;            //!< centre to point
-};
-
 
 /*---------------------------------------------------------------------------*\
                            Class triMesh Declaration
@@ -144,7 +135,7 @@ private:
         //- Whether key is among the contacts [first, last) of out
         static bool hasKey
         (
-            const std::vector<meshContact>& out,
+            const std::vector<surfaceContact>& out,
             std::size_t first,
             std::size_t last,
             std::int64_t key
@@ -235,14 +226,14 @@ public:
             double R,
             const std::int32_t* tris,
             std::size_t nTris,
-            std::vector<meshContact>& out
+            std::vector<surfaceContact>& out
         ) const;
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Namespace
-    Foam::slurry::dem
+    Foam::slurry::granular
 
 Description
     Closest point of a triangle to a point, with the feature of the
@@ -30,8 +30,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demTriangle_H
-#define slurry_dem_demTriangle_H
+#ifndef slurry_granular_demTriangle_H
+#define slurry_granular_demTriangle_H
 
 #include "contactLaw.H"
 
@@ -39,7 +39,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- Feature of a triangle (a, b, c) nearest to a point
@@ -152,7 +152,7 @@ inline double squaredDistanceToTriangle
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

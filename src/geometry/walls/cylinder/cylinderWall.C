@@ -12,17 +12,14 @@ namespace Foam
 {
 namespace slurry
 {
-namespace walls
-{
-    defineTypeNameAndDebug(cylinder, 0);
-    addToRunTimeSelectionTable(wall, cylinder, dictionary);
-}
+    defineTypeNameAndDebug(cylinderWall, 0);
+    addToRunTimeSelectionTable(wall, cylinderWall, dictionary);
 }
 }
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::walls::cylinder::cylinder
+Foam::slurry::cylinderWall::cylinderWall
 (
     const word& name,
     const dictionary& dict,
@@ -84,7 +81,7 @@ Foam::slurry::walls::cylinder::cylinder
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalar Foam::slurry::walls::cylinder::closedDistance
+Foam::scalar Foam::slurry::cylinderWall::closedDistance
 (
     const vec3& x
 ) const
@@ -97,7 +94,7 @@ Foam::scalar Foam::slurry::walls::cylinder::closedDistance
 }
 
 
-void Foam::slurry::walls::cylinder::closedDummies
+void Foam::slurry::cylinderWall::closedDummies
 (
     const scalar dx,
     const scalar depth,
@@ -183,7 +180,7 @@ void Foam::slurry::walls::cylinder::closedDummies
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::slurry::walls::cylinder::dummyParticles
+void Foam::slurry::cylinderWall::dummyParticles
 (
     const scalar dx,
     const scalar depth,
@@ -260,7 +257,7 @@ void Foam::slurry::walls::cylinder::dummyParticles
 }
 
 
-void Foam::slurry::walls::cylinder::surface
+void Foam::slurry::cylinderWall::surface
 (
     std::vector<vec3>& points,
     std::vector<std::vector<label>>& faces
@@ -316,7 +313,7 @@ void Foam::slurry::walls::cylinder::surface
 }
 
 
-void Foam::slurry::walls::cylinder::writeInfo(Ostream& os) const
+void Foam::slurry::cylinderWall::writeInfo(Ostream& os) const
 {
     os  << "cylinder radius " << radius_ << ", centre (" << centre_[0] << ' '
         << centre_[1] << ' ' << centre_[2] << "), fluid "

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::walls::cylinder
+    Foam::slurry::cylinderWall
 
 Description
     A circular cylinder (a viscometer bob or cup, a pipe) of 'radius' about
@@ -14,6 +14,13 @@ Description
     domain leaves that side open, e.g. a free surface).  With an extent
     the signed distance is the exact one of the closed cylinder (to the
     side, the end faces or the rim edges).
+
+    The contacts of a sphere with it (sphereContacts(), for the DEM
+    walls; features 0 the side, 1 and 2 the end faces at a0 and a1, 3 and
+    4 their rim edges): infinite, the side; closed with the particles
+    outside (a bob with its end face), the nearest of side, end faces and
+    rim edges; closed with the particles inside (a cup with its bottom),
+    every face within reach (a sphere in the corner touches both).
 
     Dummy particles (SPH) form rings behind the surface, the layout's
     spacing apart: radius R - (firstDepth + k spacing) (fluid outside) or
@@ -41,6 +48,7 @@ Usage
 
 SourceFiles
     cylinderWall.C
+    cylinderWallI.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -48,86 +56,164 @@ SourceFiles
 #define slurry_cylinderWall_H
 
 #include "wall.H"
+#include "surfaceContact.H"
 
 namespace Foam
 {
 namespace slurry
 {
-namespace walls
-{
 
-class cylinder
+/*---------------------------------------------------------------------------*\
+                        Class cylinderWall Declaration
+\*---------------------------------------------------------------------------*/
+
+class cylinderWall final
 :
     public wall
 {
-    vec3 centre_;
-    vec3 axis_;
-    scalar radius_;
-    bool fluidInside_;
+    // Private data
 
-    //- Closed by end faces at the axial coordinates a0_ < a1_
-    bool closed_;
-    scalar a0_, a1_;
+        vec3 centre_;
+        vec3 axis_;
+        scalar radius_;
+        bool fluidInside_;
 
-    //- Distance from the axis
-    scalar radial(const vec3& x) const
-    {
-        const vec3 d = x - centre_;
-        return (d - d.dot(axis_)*axis_).norm();
-    }
+        //- Closed by end faces at the axial coordinates a0_ < a1_
+        bool closed_;
+        scalar a0_, a1_;
 
-    //- Signed distance to the closed cylinder, < 0 inside it
-    scalar closedDistance(const vec3& x) const;
 
-    //- The dummies of the closed cylinder: the ring lattice in the solid
-    //  within depth of the surface
-    void closedDummies
-    (
-        const scalar dx,
-        const scalar depth,
-        const dummyLayout& layout,
-        std::vector<vec3>& x0,
-        std::vector<scalar>& volume
-    ) const;
+    // Private member functions
+
+        //- Distance from the axis
+        scalar radial(const vec3& x) const
+        {
+            const vec3 d = x - centre_;
+            return (d - d.dot(axis_)*axis_).norm();
+        }
+
+        //- Signed distance to the closed cylinder, < 0 inside it
+        scalar closedDistance(const vec3& x) const;
+
+        //- The dummies of the closed cylinder: the ring lattice in the
+        //  solid within depth of the surface
+        void closedDummies
+        (
+            const scalar dx,
+            const scalar depth,
+            const dummyLayout& layout,
+            std::vector<vec3>& x0,
+            std::vector<scalar>& volume
+        ) const;
+
+        //- Contact of the sphere (x0, R) with the side of the infinite
+        //  cylinder: true if touching, with c filled
+        inline bool sideContact
+        (
+            const vec3& x0,
+            const scalar R,
+            surfaceContact& c
+        ) const;
+
+        //- Contacts of the sphere (x0, R) inside the closed cylinder (at
+        //  axial coordinate a, radius r along the unit u): side and ends
+        //  within reach, their number
+        inline int insideContacts
+        (
+            const vec3& x0,
+            const scalar R,
+            const scalar a,
+            const scalar r,
+            const vec3& u,
+            surfaceContact* c
+        ) const;
+
+        //- Contact of the sphere (x0, R) outside the closed cylinder with
+        //  the nearest of side, end faces and rim edges
+        inline bool outsideContact
+        (
+            const vec3& x0,
+            const scalar R,
+            const scalar a,
+            const scalar r,
+            const vec3& u,
+            surfaceContact& m
+        ) const;
+
 
 public:
 
+    //- Runtime type information
     TypeName("cylinder");
 
-    cylinder(const word& name, const dictionary& dict, const domainBox& domain);
 
-    scalar radius() const { return radius_; }
-    bool fluidInside() const { return fluidInside_; }
+    // Constructors
 
-    scalar signedDistance0(const vec3& x0) const override
-    {
-        const scalar d = closed_ ? closedDistance(x0) : radial(x0) - radius_;
-        return fluidInside_ ? -d : d;
-    }
+        cylinderWall
+        (
+            const word& name,
+            const dictionary& dict,
+            const domainBox& domain
+        );
 
-    void dummyParticles
-    (
-        const scalar dx,
-        const scalar depth,
-        const dummyLayout& layout,
-        std::vector<vec3>& x0,
-        std::vector<scalar>& volume
-    ) const override;
 
-    void surface
-    (
-        std::vector<vec3>& points,
-        std::vector<std::vector<label>>& faces
-    ) const override;
+    // Access
 
-    vec3 torqueCentre() const override { return centre_; }
+        const vec3& centre() const { return centre_; }
+        const vec3& axis() const { return axis_; }
+        scalar radius() const { return radius_; }
+        bool fluidInside() const { return fluidInside_; }
+        bool closed() const { return closed_; }
 
-    void writeInfo(Ostream& os) const override;
+        //- Axial coordinates of the end faces (closed())
+        scalar a0() const { return a0_; }
+        scalar a1() const { return a1_; }
+
+
+    // Member functions
+
+        scalar signedDistance0(const vec3& x0) const override
+        {
+            const scalar d =
+                closed_ ? closedDistance(x0) : radial(x0) - radius_;
+            return fluidInside_ ? -d : d;
+        }
+
+        //- The contacts of the sphere (x0, R) in the reference frame,
+        //  written to c[0 ..), their number returned (at most 3)
+        inline int sphereContacts
+        (
+            const vec3& x0,
+            const scalar R,
+            surfaceContact* c
+        ) const;
+
+        void dummyParticles
+        (
+            const scalar dx,
+            const scalar depth,
+            const dummyLayout& layout,
+            std::vector<vec3>& x0,
+            std::vector<scalar>& volume
+        ) const override;
+
+        void surface
+        (
+            std::vector<vec3>& points,
+            std::vector<std::vector<label>>& faces
+        ) const override;
+
+        vec3 torqueCentre() const override { return centre_; }
+
+        void writeInfo(Ostream& os) const override;
 };
 
-} // End namespace walls
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
 } // End namespace slurry
 } // End namespace Foam
+
+#include "cylinderWallI.H"
 
 #endif
 

@@ -10,17 +10,14 @@ namespace Foam
 {
 namespace slurry
 {
-namespace walls
-{
-    defineTypeNameAndDebug(plane, 0);
-    addToRunTimeSelectionTable(wall, plane, dictionary);
-}
+    defineTypeNameAndDebug(planeWall, 0);
+    addToRunTimeSelectionTable(wall, planeWall, dictionary);
 }
 }
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::walls::plane::plane
+Foam::slurry::planeWall::planeWall
 (
     const word& name,
     const dictionary& dict,
@@ -45,7 +42,7 @@ Foam::slurry::walls::plane::plane
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::slurry::wall::dummyLayout Foam::slurry::walls::plane::fitLayout
+Foam::slurry::wall::dummyLayout Foam::slurry::planeWall::fitLayout
 (
     const vec3* x,
     const std::size_t n,
@@ -104,7 +101,7 @@ Foam::slurry::wall::dummyLayout Foam::slurry::walls::plane::fitLayout
 }
 
 
-void Foam::slurry::walls::plane::dummyParticles
+void Foam::slurry::planeWall::dummyParticles
 (
     const scalar dx,
     const scalar depth,
@@ -165,7 +162,7 @@ void Foam::slurry::walls::plane::dummyParticles
 }
 
 
-void Foam::slurry::walls::plane::surface
+void Foam::slurry::planeWall::surface
 (
     std::vector<vec3>& points,
     std::vector<std::vector<label>>& faces
@@ -196,7 +193,7 @@ void Foam::slurry::walls::plane::surface
 }
 
 
-void Foam::slurry::walls::plane::writeInfo(Ostream& os) const
+void Foam::slurry::planeWall::writeInfo(Ostream& os) const
 {
     os  << "plane through (" << point_[0] << ' ' << point_[1] << ' '
         << point_[2] << "), fluid side normal (" << normal_[0] << ' '

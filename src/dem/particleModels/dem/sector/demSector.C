@@ -4,7 +4,28 @@
 Description
     Rotational periodicity of the DEM model: particles wrapped into the
     sector through a seam, their vectors and contact histories turned
-    with them (see dem.H).
+    with them.
+
+    Rotational periodicity (the domain's rotationalPeriodicity in
+    sphDemProperties, a sector of S about an axis standing for the whole):
+    the particles live in the sector; one that drifts through a seam comes
+    back through the other, turned by a sector angle, with its velocity,
+    angular velocity and contact histories (pair and wall) turned with it,
+    and the lists are built again.  The pair search and sweep see the
+    images of the particles near the seams (sectorImages: positions,
+    velocities and angular velocities turned); a pair of a particle and
+    an image gives the particle its force and the image's source the
+    reaction turned back.  Contacts across a seam are kept by (id, id,
+    turn), so their histories survive the rebuilds as any other.  The
+    forces are always stored per pair and gathered (the one-thread
+    scatter would not turn the reactions): runs stay independent of the
+    thread count and restarts bit-identical.  The walls must map onto
+    themselves under the turn (cylinders about the axis, planes normal
+    to it); loadOnWall gives the whole wall's load (the components along
+    the axis times S), the wall loads written are the sector's.
+    Coupled, the fluid forces held over the solver step turn with a
+    wrapped particle, and its mean fluid force of the step goes back to
+    the coupling in the frame of the step's start.
 
 \*---------------------------------------------------------------------------*/
 
@@ -70,7 +91,7 @@ void Foam::slurry::particleModels::dem::turnParticle
     }
     if (i < stepTurn_.size())
     {
-        stepTurn_[i] = demLib::canonicalTurn
+        stepTurn_[i] = granular::canonicalTurn
         (
             stepTurn_[i] + k, int(sector_->sectors())
         );

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "demPairContacts.H"
+#include "pairContactList.H"
 #include "demIdMap.H"
 #include "threadBlocks.H"
 
@@ -32,7 +32,7 @@ inline bool hasHistory
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::dem::pairContactList::pairContactList(const std::string& name)
+Foam::slurry::granular::pairContactList::pairContactList(const std::string& name)
 :
     state_(name),
     saved_(name),
@@ -56,7 +56,7 @@ Foam::slurry::dem::pairContactList::pairContactList(const std::string& name)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::slurry::dem::pairContactList::enableTurns()
+void Foam::slurry::granular::pairContactList::enableTurns()
 {
     if (!turns_)
     {
@@ -67,7 +67,7 @@ void Foam::slurry::dem::pairContactList::enableTurns()
 }
 
 
-bool Foam::slurry::dem::pairContactList::valid
+bool Foam::slurry::granular::pairContactList::valid
 (
     const std::int64_t* id,
     const std::size_t n
@@ -80,7 +80,7 @@ bool Foam::slurry::dem::pairContactList::valid
 }
 
 
-std::size_t Foam::slurry::dem::pairContactList::nWithHistory() const
+std::size_t Foam::slurry::granular::pairContactList::nWithHistory() const
 {
     const vec3* S = tangentialOverlap();
     const vec3* M = rollingTorque();
@@ -94,7 +94,7 @@ std::size_t Foam::slurry::dem::pairContactList::nWithHistory() const
 
 
 Foam::slurry::particleSet&
-Foam::slurry::dem::pairContactList::checkpointState()
+Foam::slurry::granular::pairContactList::checkpointState()
 {
     if (!built_)
     {
@@ -142,7 +142,7 @@ Foam::slurry::dem::pairContactList::checkpointState()
 }
 
 
-void Foam::slurry::dem::pairContactList::build
+void Foam::slurry::granular::pairContactList::build
 (
     cellLinkedList& cells,
     const vec3* x,
@@ -382,7 +382,7 @@ void Foam::slurry::dem::pairContactList::build
 }
 
 
-void Foam::slurry::dem::pairContactList::turnHistories
+void Foam::slurry::granular::pairContactList::turnHistories
 (
     const std::int64_t* id,
     const std::size_t n,

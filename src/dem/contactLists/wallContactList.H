@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::wallContactList
+    Foam::slurry::granular::wallContactList
 
 Description
     The particle-wall contacts of a DEM set with their history, ordered by
@@ -25,12 +25,12 @@ Description
     solver's sorting, index() maps the ids back to the particle order.
 
 SourceFiles
-    demWallContacts.C
+    wallContactList.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demWallContacts_H
-#define slurry_dem_demWallContacts_H
+#ifndef slurry_granular_demWallContacts_H
+#define slurry_granular_demWallContacts_H
 
 #include "particleSet.H"
 
@@ -40,7 +40,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- One particle-wall contact found in a force sweep
@@ -161,7 +161,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "demWallContacts.H"
+#include "wallContactList.H"
 #include "demIdMap.H"
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::dem::wallContactList::wallContactList(const std::string& name)
+Foam::slurry::granular::wallContactList::wallContactList(const std::string& name)
 :
     state_(name),
     indexed_(false),
@@ -36,7 +36,7 @@ Foam::slurry::dem::wallContactList::wallContactList(const std::string& name)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::slurry::dem::wallContactList::cacheFields()
+void Foam::slurry::granular::wallContactList::cacheFields()
 {
     wall_ = state_.get<std::int64_t>("wall").begin();
     feature_ = state_.get<std::int64_t>("feature").begin();
@@ -48,7 +48,7 @@ void Foam::slurry::dem::wallContactList::cacheFields()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::slurry::dem::wallContactList::index
+void Foam::slurry::granular::wallContactList::index
 (
     const std::int64_t* id,
     const std::size_t n,
@@ -108,7 +108,7 @@ void Foam::slurry::dem::wallContactList::index
 }
 
 
-void Foam::slurry::dem::wallContactList::assign
+void Foam::slurry::granular::wallContactList::assign
 (
     const std::vector<std::vector<wallContactRecord>>& buffers,
     const std::int64_t* id,
@@ -162,7 +162,7 @@ void Foam::slurry::dem::wallContactList::assign
 }
 
 
-void Foam::slurry::dem::wallContactList::inherit
+void Foam::slurry::granular::wallContactList::inherit
 (
     const std::size_t p,
     wallContactRecord* records,
@@ -251,7 +251,7 @@ void Foam::slurry::dem::wallContactList::inherit
 }
 
 
-void Foam::slurry::dem::wallContactList::turn
+void Foam::slurry::granular::wallContactList::turn
 (
     const std::size_t p,
     const Eigen::Matrix3d& R

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::pairContactList
+    Foam::slurry::granular::pairContactList
 
 Description
     The persistent list of particle pairs of a DEM set that may touch, with
@@ -48,12 +48,12 @@ Description
     run writes the same checkpoints as an uninterrupted one, bit for bit.
 
 SourceFiles
-    demPairContacts.C
+    pairContactList.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demPairContacts_H
-#define slurry_dem_demPairContacts_H
+#ifndef slurry_granular_demPairContacts_H
+#define slurry_granular_demPairContacts_H
 
 #include "particleSet.H"
 #include "cellLinkedList.H"
@@ -65,7 +65,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- The images appended to the positions of a pair list build (none:
@@ -271,7 +271,7 @@ inline int canonicalTurn(int k, const int sectors)
     return k;
 }
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 
