@@ -59,37 +59,20 @@ Foam::slurry::verletList::verletList
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::slurry::verletList::build
+void Foam::slurry::verletList::searchRows
 (
     const vec3* x,
-    std::size_t n,
-    std::size_t nFirst
+    const std::size_t n,
+    const std::size_t nFirst,
+    const threadBlocks& blocks,
+    std::vector<std::vector<std::uint32_t>>& buffers,
+    std::vector<std::size_t>& counts
 )
 {
-    if (n > std::size_t(UINT32_MAX))
-    {
-        throw std::length_error("verletList: more than 2^32 particles");
-    }
-
-    cells_.build(x, n);
-
-    nFirst = std::min(nFirst, n);
-
-    const threadBlocks blocks
-    (
-        nFirst, threadBlocks::threadsFor(n, neighbourThreshold)
-    );
-    const int nThreads = blocks.nThreads();
-
-    // Rows of the first nFirst particles: searched, each thread a
-    // contiguous block into its own buffer
     // (sized for the rows of the last build: no growth on the way)
-    std::vector<std::vector<std::uint32_t>> buffers(nThreads);
     const std::size_t perRow =
         (x0_.empty() ? 48 : neighbours_.size()/x0_.size()) + 8;
-    std::vector<std::size_t> counts(n, 0);
-
-    #pragma omp parallel num_threads(nThreads)
+    #pragma omp parallel num_threads(blocks.nThreads())
     {
         const int t = threadBlocks::thread();
         const std::size_t lo = blocks.begin(t);
@@ -115,7 +98,19 @@ void Foam::slurry::verletList::build
             counts[i] = buf.size() - before;
         }
     }
+}
 
+
+void Foam::slurry::verletList::assembleRows
+(
+    const std::size_t n,
+    const std::size_t nFirst,
+    const threadBlocks& blocks,
+    std::vector<std::vector<std::uint32_t>>& buffers,
+    std::vector<std::size_t>& counts
+)
+{
+    const int nThreads = blocks.nThreads();
     // Rows of the others: the first particles that list them (the
     // transpose, ascending by construction; no search of their own)
     for (int t = 0; t < nThreads; ++t)
@@ -171,6 +166,37 @@ void Foam::slurry::verletList::build
             }
         }
     }
+}
+
+
+void Foam::slurry::verletList::build
+(
+    const vec3* x,
+    std::size_t n,
+    std::size_t nFirst
+)
+{
+    if (n > std::size_t(UINT32_MAX))
+    {
+        throw std::length_error("verletList: more than 2^32 particles");
+    }
+
+    cells_.build(x, n);
+
+    nFirst = std::min(nFirst, n);
+
+    const threadBlocks blocks
+    (
+        nFirst, threadBlocks::threadsFor(n, neighbourThreshold)
+    );
+    const int nThreads = blocks.nThreads();
+
+    // Rows of the first nFirst particles: searched, each thread a
+    // contiguous block into its own buffer
+    std::vector<std::vector<std::uint32_t>> buffers(nThreads);
+    std::vector<std::size_t> counts(n, 0);
+    searchRows(x, n, nFirst, blocks, buffers, counts);
+    assembleRows(n, nFirst, blocks, buffers, counts);
 
     x0_.assign(x, x + n);
     built_ = true;

@@ -45,6 +45,7 @@ SourceFiles
 #define slurry_verletList_H
 
 #include "cellLinkedList.H"
+#include "threadBlocks.H"
 
 #include <cstdint>
 #include <vector>
@@ -87,6 +88,29 @@ class verletList
             const domainBox& domain,
             double cutoff,
             double skin
+        );
+
+        //- The rows of the first nFirst of the n particles, each thread's
+        //  block of rows in its buffer (ascending), the count per row
+        void searchRows
+        (
+            const vec3* x,
+            const std::size_t n,
+            const std::size_t nFirst,
+            const threadBlocks& blocks,
+            std::vector<std::vector<std::uint32_t>>& buffers,
+            std::vector<std::size_t>& counts
+        );
+
+        //- The list from the rows of the first nFirst particles and their
+        //  transpose (the rows of the others)
+        void assembleRows
+        (
+            const std::size_t n,
+            const std::size_t nFirst,
+            const threadBlocks& blocks,
+            std::vector<std::vector<std::uint32_t>>& buffers,
+            std::vector<std::size_t>& counts
         );
 
 

@@ -142,39 +142,14 @@ Foam::slurry::granular::pairContactList::checkpointState()
 }
 
 
-void Foam::slurry::granular::pairContactList::build
+void Foam::slurry::granular::pairContactList::carriedRows
 (
-    cellLinkedList& cells,
-    const vec3* x,
-    const double* R,
     const std::int64_t* id,
     const std::size_t n,
-    const double skin,
-    const imageSet& images
-)
+    std::vector<std::size_t>& oldStart,
+    std::vector<carried>& oldRows
+) const
 {
-    const std::size_t nImages = images.size;
-    const std::size_t nAll = n + nImages;
-    if (nAll > std::size_t(UINT32_MAX))
-    {
-        throw std::length_error("pairContactList: more than 2^32 particles");
-    }
-    if (nImages && !turns_)
-    {
-        throw std::logic_error("pairContactList: images without turns");
-    }
-
-    // 1. The histories of the state, by the current index of the partner
-    //    with the smaller index (a pair across a seam: by its first
-    //    partner, the pair as stored)
-    struct carried
-    {
-        std::uint32_t partner;
-        std::uint32_t old;
-        std::int32_t turn;
-        bool flip;
-    };
-
     idMap map;
     map.build(id, n);
 
@@ -185,7 +160,7 @@ void Foam::slurry::granular::pairContactList::build
     const vec3* oS = tangentialOverlap();
     const vec3* oM = rollingTorque();
 
-    std::vector<std::size_t> oldStart(n + 1, 0);
+    oldStart.assign(n + 1, 0);
     std::vector<std::int64_t> oldLo(nOld, -1);
     for (std::size_t k = 0; k < nOld; ++k)
     {
@@ -207,40 +182,44 @@ void Foam::slurry::granular::pairContactList::build
     {
         oldStart[p + 1] += oldStart[p];
     }
-    std::vector<carried> oldRows(oldStart[n]);
+    oldRows.resize(oldStart[n]);
+    std::vector<std::size_t> fill(oldStart.begin(), oldStart.end() - 1);
+    for (std::size_t k = 0; k < nOld; ++k)
     {
-        std::vector<std::size_t> fill(oldStart.begin(), oldStart.end() - 1);
-        for (std::size_t k = 0; k < nOld; ++k)
+        if (oldLo[k] < 0)
         {
-            if (oldLo[k] < 0)
-            {
-                continue;
-            }
-            const std::int64_t a = map(oI[k]);
-            const std::int64_t b = map(oJ[k]);
-            const std::int32_t t = oT ? std::int32_t(oT[k]) : 0;
-            oldRows[fill[oldLo[k]]++] =
-                t != 0
-              ? carried{std::uint32_t(b), std::uint32_t(k), t, false}
-              : carried{std::uint32_t(std::max(a, b)), std::uint32_t(k), 0, a > b};
+            continue;
         }
+        const std::int64_t a = map(oI[k]);
+        const std::int64_t b = map(oJ[k]);
+        const std::int32_t t = oT ? std::int32_t(oT[k]) : 0;
+        oldRows[fill[oldLo[k]]++] =
+            t != 0
+          ? carried{std::uint32_t(b), std::uint32_t(k), t, false}
+          : carried{std::uint32_t(std::max(a, b)), std::uint32_t(k), 0, a > b};
     }
+}
 
-    // 2. The pairs within the skin, rows ascending in j (the images
-    //    after the particles); of a contact across half the turns (two
-    //    equal views) the one whose first partner has the smaller id
-    cells.build(x, nAll);
+
+void Foam::slurry::granular::pairContactList::searchRows
+(
+    cellLinkedList& cells,
+    const vec3* x,
+    const double* R,
+    const std::int64_t* id,
+    const std::size_t n,
+    const double skin,
+    const imageSet& images,
+    const threadBlocks& blocks,
+    std::vector<std::vector<std::uint32_t>>& buffers,
+    std::vector<std::size_t>& counts
+)
+{
     const std::uint32_t* src = images.source;
     const int* iturn = images.turn;
     const int S = images.sectors;
 
-    const threadBlocks blocks(n, threadBlocks::threadsFor(n, neighbourThreshold));
-    const int nThreads = blocks.nThreads();
-
-    std::vector<std::vector<std::uint32_t>> buffers(nThreads);
-    std::vector<std::size_t> counts(n);
-
-    #pragma omp parallel num_threads(nThreads)
+    #pragma omp parallel num_threads(blocks.nThreads())
     {
         const int t = threadBlocks::thread();
         const std::size_t lo = blocks.begin(t);
@@ -287,22 +266,63 @@ void Foam::slurry::granular::pairContactList::build
             counts[i] = buf.size() - before;
         }
     }
+}
 
-    rowStart_.resize(n + 1);
-    rowStart_[0] = 0;
-    for (std::size_t i = 0; i < n; ++i)
+
+void Foam::slurry::granular::pairContactList::indexSecondPartners
+(
+    const std::size_t nAll
+)
+{
+    const std::size_t np = second_.size();
+    secondStart_.assign(nAll + 1, 0);
+    for (std::size_t k = 0; k < np; ++k)
     {
-        rowStart_[i + 1] = rowStart_[i] + counts[i];
+        ++secondStart_[second_[k] + 1];
     }
-    const std::size_t np = rowStart_[n];
+    for (std::size_t p = 0; p < nAll; ++p)
+    {
+        secondStart_[p + 1] += secondStart_[p];
+    }
+    secondPairs_.resize(np);
+    std::vector<std::size_t> fill(secondStart_.begin(), secondStart_.end() - 1);
+    for (std::size_t k = 0; k < np; ++k)
+    {
+        secondPairs_[fill[second_[k]]++] = std::uint32_t(k);
+    }
+}
 
-    first_.resize(np);
-    second_.resize(np);
-    std::vector<std::int64_t> newI(np), newJ(np), newT(turns_ ? np : 0);
-    std::vector<vec3> newS(np, vec3::Zero()), newM(np, vec3::Zero());
+
+std::size_t Foam::slurry::granular::pairContactList::fillRows
+(
+    const std::int64_t* id,
+    const std::size_t n,
+    const imageSet& images,
+    const threadBlocks& blocks,
+    const std::vector<std::vector<std::uint32_t>>& buffers,
+    const std::vector<std::size_t>& oldStart,
+    const std::vector<carried>& oldRows,
+    builtRows& rows
+)
+{
+    const std::size_t np = first_.size();
+    const vec3* oS = tangentialOverlap();
+    const vec3* oM = rollingTorque();
+    rows.I.resize(np);
+    rows.J.resize(np);
+    rows.T.resize(turns_ ? np : 0);
+    rows.S.assign(np, vec3::Zero());
+    rows.M.assign(np, vec3::Zero());
+    std::int64_t* newI = rows.I.data();
+    std::int64_t* newJ = rows.J.data();
+    std::int64_t* newT = rows.T.data();
+    vec3* newS = rows.S.data();
+    vec3* newM = rows.M.data();
     std::size_t nCarried = 0;
+    const std::uint32_t* src = images.source;
+    const int* iturn = images.turn;
 
-    #pragma omp parallel num_threads(nThreads) reduction(+:nCarried)
+    #pragma omp parallel num_threads(blocks.nThreads()) reduction(+:nCarried)
     {
         const int t = threadBlocks::thread();
         const std::size_t lo = blocks.begin(t);
@@ -341,40 +361,73 @@ void Foam::slurry::granular::pairContactList::build
             }
         }
     }
-    nCarried_ = nCarried;
+    return nCarried;
+}
+
+
+void Foam::slurry::granular::pairContactList::build
+(
+    cellLinkedList& cells,
+    const vec3* x,
+    const double* R,
+    const std::int64_t* id,
+    const std::size_t n,
+    const double skin,
+    const imageSet& images
+)
+{
+    const std::size_t nImages = images.size;
+    const std::size_t nAll = n + nImages;
+    if (nAll > std::size_t(UINT32_MAX))
+    {
+        throw std::length_error("pairContactList: more than 2^32 particles");
+    }
+    if (nImages && !turns_)
+    {
+        throw std::logic_error("pairContactList: images without turns");
+    }
+
+    // 1. The histories of the state
+    std::vector<std::size_t> oldStart;
+    std::vector<carried> oldRows;
+    carriedRows(id, n, oldStart, oldRows);
+
+    // 2. The pairs within the skin, rows ascending in j (the images
+    //    after the particles); of a contact across half the turns (two
+    //    equal views) the one whose first partner has the smaller id
+    cells.build(x, nAll);
+    const threadBlocks blocks(n, threadBlocks::threadsFor(n, neighbourThreshold));
+    const int nThreads = blocks.nThreads();
+    std::vector<std::vector<std::uint32_t>> buffers(nThreads);
+    std::vector<std::size_t> counts(n);
+    searchRows(cells, x, R, id, n, skin, images, blocks, buffers, counts);
+
+    rowStart_.resize(n + 1);
+    rowStart_[0] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        rowStart_[i + 1] = rowStart_[i] + counts[i];
+    }
+    const std::size_t np = rowStart_[n];
+
+    first_.resize(np);
+    second_.resize(np);
+    builtRows rows;
+    nCarried_ =
+        fillRows(id, n, images, blocks, buffers, oldStart, oldRows, rows);
 
     state_.resize(np);
-    state_.get<std::int64_t>("idI").values().swap(newI);
-    state_.get<std::int64_t>("idJ").values().swap(newJ);
+    state_.get<std::int64_t>("idI").values().swap(rows.I);
+    state_.get<std::int64_t>("idJ").values().swap(rows.J);
     if (turns_)
     {
-        state_.get<std::int64_t>("turn").values().swap(newT);
+        state_.get<std::int64_t>("turn").values().swap(rows.T);
     }
-    state_.get<vec3>("tangentialOverlap").values().swap(newS);
-    state_.get<vec3>("rollingTorque").values().swap(newM);
+    state_.get<vec3>("tangentialOverlap").values().swap(rows.S);
+    state_.get<vec3>("rollingTorque").values().swap(rows.M);
 
-    // 4. Pairs by their second partner (particle or image), ascending in
-    //    the first
-    secondStart_.assign(nAll + 1, 0);
-    for (std::size_t k = 0; k < np; ++k)
-    {
-        ++secondStart_[second_[k] + 1];
-    }
-    for (std::size_t p = 0; p < nAll; ++p)
-    {
-        secondStart_[p + 1] += secondStart_[p];
-    }
-    secondPairs_.resize(np);
-    {
-        std::vector<std::size_t> fill
-        (
-            secondStart_.begin(), secondStart_.end() - 1
-        );
-        for (std::size_t k = 0; k < np; ++k)
-        {
-            secondPairs_[fill[second_[k]]++] = std::uint32_t(k);
-        }
-    }
+    // 4. Pairs by their second partner
+    indexSecondPartners(nAll);
 
     ids_.assign(id, id + n);
     built_ = true;

@@ -52,12 +52,13 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_granular_demPairContacts_H
-#define slurry_granular_demPairContacts_H
+#ifndef slurry_granular_pairContactList_H
+#define slurry_granular_pairContactList_H
 
 #include "particleSet.H"
 #include "cellLinkedList.H"
 #include "sectorImages.H"
+#include "threadBlocks.H"
 
 #include <Eigen/Dense>
 
@@ -135,6 +136,73 @@ private:
 
         std::size_t nBuilds_;
         std::size_t nCarried_;
+
+
+    // Private member functions
+
+        //- A history of the state carried to the build: the current
+        //  index of its partner, its index in the state, its turn and
+        //  whether it is stored as the partner's side
+        struct carried
+        {
+            std::uint32_t partner;
+            std::uint32_t old;
+            std::int32_t turn;
+            bool flip;
+        };
+
+        //- The histories of the state by the current index of the
+        //  partner with the smaller index (a pair across a seam: by its
+        //  first partner, the pair as stored): rows[start[p] ..)
+        void carriedRows
+        (
+            const std::int64_t* id,
+            const std::size_t n,
+            std::vector<std::size_t>& start,
+            std::vector<carried>& rows
+        ) const;
+
+        //- The partners within the skin of each particle, each thread's
+        //  rows (ascending in j) in its buffer, their counts per particle
+        static void searchRows
+        (
+            cellLinkedList& cells,
+            const vec3* x,
+            const double* R,
+            const std::int64_t* id,
+            const std::size_t n,
+            const double skin,
+            const imageSet& images,
+            const threadBlocks& blocks,
+            std::vector<std::vector<std::uint32_t>>& buffers,
+            std::vector<std::size_t>& counts
+        );
+
+        //- The listed pairs of a build and their histories (the next
+        //  state)
+        struct builtRows
+        {
+            std::vector<std::int64_t> I, J, T;
+            std::vector<vec3> S, M;
+        };
+
+        //- The pairs of the rows found (first_, second_, rowStart_
+        //  sized) with the histories carried; their number returned
+        std::size_t fillRows
+        (
+            const std::int64_t* id,
+            const std::size_t n,
+            const imageSet& images,
+            const threadBlocks& blocks,
+            const std::vector<std::vector<std::uint32_t>>& buffers,
+            const std::vector<std::size_t>& oldStart,
+            const std::vector<carried>& oldRows,
+            builtRows& rows
+        );
+
+        //- Pairs by their second partner (particle or image), ascending
+        //  in the first
+        void indexSecondPartners(const std::size_t nAll);
 
 
 public:

@@ -29,8 +29,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_granular_demWallContacts_H
-#define slurry_granular_demWallContacts_H
+#ifndef slurry_granular_wallContactList_H
+#define slurry_granular_wallContactList_H
 
 #include "particleSet.H"
 

@@ -42,25 +42,16 @@ const Foam::wordList Foam::slurry::granular::materialTable::entryNames
 };
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * //
 
-namespace
-{
-
-bool isPunct(const Foam::token& t, const Foam::token::punctuationToken p)
-{
-    return t.isPunctuation() && t.pToken() == p;
-}
-
-
-//- Text of the pair as it is written in the interactions list (streamed
-//  as const char*, so without quotes)
-std::string pairText(const Foam::word& a, const Foam::word& b)
+std::string Foam::slurry::granular::materialTable::pairText
+(
+    const word& a,
+    const word& b
+)
 {
     return "(" + a + " " + b + ")";
 }
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
@@ -278,207 +269,6 @@ Foam::label Foam::slurry::granular::materialTable::findMaterial
         }
     }
     return -1;
-}
-
-
-void Foam::slurry::granular::materialTable::readInteractions
-(
-    const dictionary& dict
-)
-{
-    const label n = names_.size();
-
-    const entry* ePtr = dict.findEntry("interactions", keyType::LITERAL);
-    if (!ePtr)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Missing entry 'interactions' in dictionary " << dict.name()
-            << nl << exit(FatalIOError);
-    }
-    if (ePtr->isDict())
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'interactions' in dictionary " << dict.name()
-            << " must be a list, e.g." << nl
-            << "    interactions" << nl
-            << "    (" << nl
-            << "        default        { restitution 0.3; friction 0.5; }"
-            << nl
-            << "        (quartz steel) { restitution 0.3; friction 0.3; }"
-            << nl << "    );" << nl << exit(FatalIOError);
-    }
-
-    ITstream& is = ePtr->stream();
-    const std::string whereText =
-        "the list 'interactions' in dictionary " + dict.name();
-    const char* where = whereText.c_str();
-
-    token t(is);
-    if (!isPunct(t, token::BEGIN_LIST))
-    {
-        FatalIOErrorInFunction(is)
-            << "Expected '(' to start " << where
-            << ", found " << t.info() << nl << exit(FatalIOError);
-    }
-
-    bool haveDefault = false;
-    pairCoeffs deflt;
-    std::vector<pairCoeffs> own(n*n);
-    std::vector<char> given(n*n, 0);
-    std::vector<std::string> givenAs(n*n);
-
-    while (true)
-    {
-        token key(is);
-        if (isPunct(key, token::END_LIST))
-        {
-            break;
-        }
-        if (!key.good() || is.eof())
-        {
-            FatalIOErrorInFunction(is)
-                << "Unexpected end of " << where
-                << " (missing ')'?)" << nl << exit(FatalIOError);
-        }
-
-        label ia = -1, ib = -1;
-        std::string pairName;
-
-        if (key.isWord() && key.wordToken() == "default")
-        {
-            pairName = "default";
-        }
-        else if (isPunct(key, token::BEGIN_LIST))
-        {
-            token ta(is), tb(is), tc(is);
-            if (!ta.isWord() || !tb.isWord() || !isPunct(tc, token::END_LIST))
-            {
-                FatalIOErrorInFunction(is)
-                    << "Expected '(materialA materialB)' in " << where
-                    << nl << exit(FatalIOError);
-            }
-            const word& a = ta.wordToken();
-            const word& b = tb.wordToken();
-            pairName = pairText(a, b);
-            ia = findMaterial(a);
-            ib = findMaterial(b);
-            for (const word& m : {a, b})
-            {
-                if (findMaterial(m) < 0)
-                {
-                    FatalIOErrorInFunction(is)
-                        << "Unknown material '" << m << "' in the pair "
-                        << pairName.c_str() << " of " << where << nl
-                        << "Valid materials are: " << flatOutput(names_)
-                        << nl << exit(FatalIOError);
-                }
-            }
-        }
-        else
-        {
-            FatalIOErrorInFunction(is)
-                << "Expected 'default' or '(materialA materialB)' in "
-                << where << ", found " << key.info() << nl
-                << exit(FatalIOError);
-        }
-
-        token open(is);
-        if (!isPunct(open, token::BEGIN_BLOCK))
-        {
-            FatalIOErrorInFunction(is)
-                << "Expected '{' after " << pairName.c_str() << " in "
-                << where << ", found " << open.info() << nl
-                << exit(FatalIOError);
-        }
-        is.putBack(open);
-
-        // Scoped name for messages (a fileName keeps the parentheses)
-        const fileName scope
-        (
-            ia < 0
-          ? string("interactions.default")
-          : string("interactions.(" + names_[ia] + "," + names_[ib] + ")")
-        );
-        const dictionary d(scope, dict, is);
-        const pairCoeffs c = readInteraction(d);
-
-        if (ia < 0)
-        {
-            if (haveDefault)
-            {
-                FatalIOErrorInFunction(is)
-                    << "The default interaction is given twice in "
-                    << where << nl << exit(FatalIOError);
-            }
-            haveDefault = true;
-            deflt = c;
-        }
-        else
-        {
-            if (given[ia*n + ib])
-            {
-                FatalIOErrorInFunction(is)
-                    << "The interaction of " << pairName.c_str() << " in "
-                    << where << " is given twice (also as "
-                    << givenAs[ia*n + ib].c_str() << ")" << nl
-                    << exit(FatalIOError);
-            }
-            for (const label k : {ia*n + ib, ib*n + ia})
-            {
-                own[k] = c;
-                given[k] = 1;
-                givenAs[k] = pairName;
-            }
-        }
-    }
-
-    // Fill the table
-    pairs_.assign(n*n, pairCoeffs());
-    defined_.assign(n*n, 0);
-
-    for (label i = 0; i < n; ++i)
-    {
-        for (label j = 0; j < n; ++j)
-        {
-            const label k = i*n + j;
-            pairCoeffs c;
-            if (given[k])
-            {
-                c = own[k];
-                defined_[k] = 1;
-            }
-            else if (haveDefault)
-            {
-                c = deflt;
-                defined_[k] = 1;
-            }
-            else if (hasDensity(i) || hasDensity(j))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "No interaction for the material pair "
-                    << pairText(names_[i], names_[j]).c_str() << " in "
-                    << where << " and no default" << nl
-                    << "Add an entry "
-                    << pairText(names_[i], names_[j]).c_str()
-                    << " { ... } or default { ... } to the list" << nl
-                    << exit(FatalIOError);
-            }
-
-            const materialProperties& a = materials_[i];
-            const materialProperties& b = materials_[j];
-            c.Ystar = effectiveYoungsModulus
-            (
-                a.youngsModulus, a.poissonsRatio,
-                b.youngsModulus, b.poissonsRatio
-            );
-            c.Gstar = effectiveShearModulus
-            (
-                a.youngsModulus, a.poissonsRatio,
-                b.youngsModulus, b.poissonsRatio
-            );
-            pairs_[k] = c;
-        }
-    }
 }
 
 

@@ -104,6 +104,7 @@ Usage
 
 SourceFiles
     materialTable.C
+    materialTableInteractions.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -157,11 +158,61 @@ class materialTable
         void readMaterials(const dictionary& dict);
         void readInteractions(const dictionary& dict);
 
+        //- The list 'interactions' of dict, checked to be a list
+        ITstream& interactionsStream(const dictionary& dict) const;
+
+        //- The material pair of an interaction's key (default: -1 -1)
+        //  and its name for messages
+        void readPairKey
+        (
+            ITstream& is,
+            const token& key,
+            const char* where,
+            label& ia,
+            label& ib,
+            std::string& pairName
+        ) const;
+
+        //- The interactions read: the default and the pairs' own (both
+        //  orders of a pair), with the names they were given as
+        struct givenInteractions
+        {
+            bool haveDefault = false;
+            pairCoeffs deflt;
+            std::vector<pairCoeffs> own;
+            std::vector<char> given;
+            std::vector<std::string> givenAs;
+        };
+
+        //- Store the interaction c of the pair (ia, ib) (-1: default)
+        void storeInteraction
+        (
+            ITstream& is,
+            const char* where,
+            const label ia,
+            const label ib,
+            const std::string& pairName,
+            const pairCoeffs& c,
+            givenInteractions& g
+        ) const;
+
+        //- The table from the interactions given
+        void fillPairs
+        (
+            const dictionary& dict,
+            const char* where,
+            const givenInteractions& g
+        );
+
         //- The interaction properties of one entry
         pairCoeffs readInteraction(const dictionary& d) const;
 
         //- Index of a material named in dictionary/stream context
         label findMaterial(const word& name) const;
+
+        //- Text of the pair as it is written in the interactions list
+        //  (streamed as const char*, so without quotes)
+        static std::string pairText(const word& a, const word& b);
 
 
 public:

@@ -18,34 +18,16 @@ Description
     interaction properties of the two materials.  Walls may rotate and
     translate with time-varying speeds (wallMotion).
 
-    Contact search: a Verlet list of the pairs closer than the sum of
-    their radii plus a skin (pairContactList), built with the cell-linked
-    list and rebuilt when a particle has moved half the skin (or a wall
-    has moved the skin minus the largest particle displacement near it),
-    with a list of candidate walls and triangles per particle built at the
-    same time.  Each step every listed pair that may touch (its gap at the
-    build exceeds twice the largest displacement since: surely apart, and
-    skipped) is evaluated once, a SIMD pack of touching pairs at a time
-    (contactKernelBatch.H: two with SSE2, four with AVX); on one thread the force is added to both partners
-    at once, on several it is stored per pair and every particle gathers
-    its own sum (no scattered writes, no atomics).  Either way a particle
-    adds the same numbers in the same order (ascending partner), which
-    depends neither on the rebuild times nor on the thread count: runs are
-    bit-identical for any number of threads, and restarts bit-identical.
-    Contact histories are kept by particle id
-    (and by wall and feature), carried over rebuilds, reorderings and
-    restarts, and saved in checkpoints as the state sets <set>.demContacts
-    (the pairs with a history) and <set>.demWallContacts.
+    Contact search: a Verlet list of the pairs within a skin
+    (pairContactList), evaluated a SIMD pack at a time, its sums the same
+    for any thread count and over restarts, bit for bit; contact histories
+    are kept by particle id (demSearch.C, demSweeps.C).
 
     Memory order: the solver's sorting by cell, or the model's own
     reordering every reorderInterval DEM steps (demSearch.C).
 
-    Integration: velocity Verlet (kick-drift-kick) of translation and
-    rotation with gravity (rigidBodies.H); the damping and history
-    increments use the half-step velocities, as in LAMMPS' nve/sphere.
-    Solid spheres: \f$ m = \tfrac43\pi R^3\rho \f$,
-    \f$ I = \tfrac25 m R^2 \f$.  A solver step is split into subSteps DEM
-    steps (or, with 'auto', into as many as the time-step limit needs).
+    Integration: velocity Verlet (kick-drift-kick), solver steps split
+    into DEM steps (demIntegration.C).
 
     Time-step limit: from the Rayleigh step and the Hertz contact time,
     printed at the start with a warning when the DEM step exceeds it
@@ -534,6 +516,13 @@ private:
             //- Overlap ratio of the deepest contact (pair or wall) and its
             //  description
             double deepestContact(std::string& where) const;
+
+            //- A new file postProcessing/<set><kind>/<startTime>/<file>
+            std::unique_ptr<OFstream> postProcessingFile
+            (
+                const word& kind,
+                const word& file
+            ) const;
 
             void writePostProcessing(const scalar t);
             void writeWallLoads(const scalar t);

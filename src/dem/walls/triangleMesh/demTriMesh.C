@@ -267,44 +267,14 @@ std::int64_t Foam::slurry::granular::triMesh::featureKey
 }
 
 
-void Foam::slurry::granular::triMesh::buildGrid
+void Foam::slurry::granular::triMesh::cellsOfFaces
 (
-    const double margin,
-    const std::size_t maxCells
-)
+    const double reach,
+    std::vector<std::pair<std::int64_t, std::int32_t>>& cellFace
+) const
 {
-    if (!(margin > 0))
-    {
-        throw std::invalid_argument("triMesh search margin must be positive");
-    }
-    margin_ = margin;
-    gridMin_ = boundsMin_ - vec3::Constant(margin);
-    const vec3 L = (boundsMax_ - boundsMin_) + vec3::Constant(2*margin);
-
-    h_ = margin;
-    for (int iter = 0; iter < 64; ++iter)
-    {
-        double total = 1;
-        for (int a = 0; a < 3; ++a)
-        {
-            total *= std::max(1.0, std::ceil(L[a]/h_));
-        }
-        if (total <= double(maxCells))
-        {
-            break;
-        }
-        h_ *= 1.25;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-        nCells_[a] = std::max<std::int64_t>(1, std::int64_t(std::ceil(L[a]/h_)));
-    }
-
-    const double reach = margin + 0.5*std::sqrt(3.0)*h_;
     const double reach2 = reach*reach;
 
-    std::vector<std::pair<std::int32_t, std::int32_t>> entries;
-    std::vector<std::pair<std::int64_t, std::int32_t>> cellFace;
     for (std::size_t f = 0; f < faces_.size(); ++f)
     {
         const face& t = faces_[f];
@@ -346,7 +316,45 @@ void Foam::slurry::granular::triMesh::buildGrid
             }
         }
     }
+}
 
+
+void Foam::slurry::granular::triMesh::buildGrid
+(
+    const double margin,
+    const std::size_t maxCells
+)
+{
+    if (!(margin > 0))
+    {
+        throw std::invalid_argument("triMesh search margin must be positive");
+    }
+    margin_ = margin;
+    gridMin_ = boundsMin_ - vec3::Constant(margin);
+    const vec3 L = (boundsMax_ - boundsMin_) + vec3::Constant(2*margin);
+
+    h_ = margin;
+    for (int iter = 0; iter < 64; ++iter)
+    {
+        double total = 1;
+        for (int a = 0; a < 3; ++a)
+        {
+            total *= std::max(1.0, std::ceil(L[a]/h_));
+        }
+        if (total <= double(maxCells))
+        {
+            break;
+        }
+        h_ *= 1.25;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+        nCells_[a] = std::max<std::int64_t>(1, std::int64_t(std::ceil(L[a]/h_)));
+    }
+
+    // The faces within reach of each cell's centre, by cell
+    std::vector<std::pair<std::int64_t, std::int32_t>> cellFace;
+    cellsOfFaces(margin + 0.5*std::sqrt(3.0)*h_, cellFace);
     // Counting sort by cell (stable: faces ascending within a cell)
     const std::int64_t nTotal = nCells_[0]*nCells_[1]*nCells_[2];
     cellStart_.assign(nTotal + 1, 0);
@@ -405,192 +413,6 @@ void Foam::slurry::granular::triMesh::near
             out.push_back(f);
         }
     }
-}
-
-
-void Foam::slurry::granular::triMesh::sphereContacts
-(
-    const vec3& x,
-    const double R,
-    const std::int32_t* tris,
-    const std::size_t nTris,
-    std::vector<surfaceContact>& out
-) const
-{
-    const std::size_t first = out.size();
-    const double R2 = R*R;
-
-    // Every touched feature once (the first triangle that reaches it)
-    for (std::size_t k = 0; k < nTris; ++k)
-    {
-        const std::int32_t f = tris[k];
-        const face& t = faces_[f];
-        const vec3& a = points_[t[0]];
-        const triClosest cl =
-            closestPointOnTriangle(x, a, points_[t[1]], points_[t[2]]);
-
-        surfaceContact m;
-        if (cl.feature == triFeature::face)
-        {
-            // Through the plane of the face: the same arithmetic as an
-            // analytic plane
-            const vec3& n = normals_[f];
-            const double sd = (x - a).dot(n);
-            m.distance = std::fabs(sd);
-            if (!(m.distance < R))
-            {
-                continue;
-            }
-            m.normal = (sd >= 0) ? n : vec3(-n);
-            m.point = x - sd*n;
-            m.feature = faceKey(f);
-        }
-        else
-        {
-            const vec3 d = x - cl.point;
-            const double d2 = d.squaredNorm();
-            if (!(d2 < R2))
-            {
-                continue;
-            }
-            m.distance = std::sqrt(d2);
-            m.normal =
-                m.distance > 0
-              ? vec3(d/m.distance)
-              : normals_[f];
-            m.point = cl.point;
-            m.feature = featureKey(f, cl.feature);
-
-            // Inside a flat region an edge or vertex is the plane itself
-            // only right under the sphere (normal = the face's)
-            const bool active =
-                isEdge(cl.feature)
-              ? edgeActive_[std::size_t(m.feature - faceKey(faces_.size()))]
-              : pointActive_
-                [
-                    std::size_t
-                    (
-                        m.feature - faceKey(faces_.size())
-                      - std::int64_t(edges_.size())
-                    )
-                ];
-            if (!active && m.normal.cross(normals_[f]).norm() > 1e-8)
-            {
-                continue;
-            }
-        }
-
-        if (!hasKey(out, first, out.size(), m.feature))
-        {
-            out.push_back(m);
-        }
-    }
-
-    const std::size_t last = out.size();
-    if (last - first < 2)
-    {
-        return;
-    }
-
-    // Mark edges and vertices seen through a touched face or edge (an
-    // edge marked here has a touched face, which also covers its
-    // vertices, so the marks do not change the outcome of later tests)
-    const std::int64_t nF = std::int64_t(faces_.size());
-    const std::int64_t nE = std::int64_t(edges_.size());
-    for (std::size_t k = first; k < last; ++k)
-    {
-        const std::int64_t key = out[k].feature;
-        bool covered = false;
-        if (key >= nF && key < nF + nE)
-        {
-            const std::size_t e = std::size_t(key - nF);
-            for
-            (
-                std::size_t j = edgeFacesStart_[e];
-                !covered && j < edgeFacesStart_[e + 1];
-                ++j
-            )
-            {
-                covered = hasKey(out, first, last, faceKey(edgeFaces_[j]));
-            }
-        }
-        else if (key >= nF + nE)
-        {
-            const std::size_t p = std::size_t(key - nF - nE);
-            for
-            (
-                std::size_t j = pointFacesStart_[p];
-                !covered && j < pointFacesStart_[p + 1];
-                ++j
-            )
-            {
-                covered = hasKey(out, first, last, faceKey(pointFaces_[j]));
-            }
-            for
-            (
-                std::size_t j = pointEdgesStart_[p];
-                !covered && j < pointEdgesStart_[p + 1];
-                ++j
-            )
-            {
-                covered = hasKey(out, first, last, edgeKey(pointEdges_[j]));
-            }
-        }
-        if (covered)
-        {
-            out[k].feature = -1;
-        }
-    }
-    // Contacts with nearly the same normal are one: the deepest (ties: the
-    // lower key)
-    for (std::size_t k = first; k < last; ++k)
-    {
-        if (out[k].feature < 0)
-        {
-            continue;
-        }
-        for (std::size_t j = first; j < last; ++j)
-        {
-            if
-            (
-                j == k || out[j].feature < 0
-             || out[j].normal.dot(out[k].normal) < mergeCosine
-            )
-            {
-                continue;
-            }
-            const bool deeper =
-                out[j].distance < out[k].distance
-             || (
-                    out[j].distance == out[k].distance
-                 && out[j].feature < out[k].feature
-                );
-            if (deeper)
-            {
-                out[k].feature = -1;
-                break;
-            }
-        }
-    }
-
-    std::size_t keep = first;
-    for (std::size_t k = first; k < last; ++k)
-    {
-        if (out[k].feature >= 0)
-        {
-            out[keep++] = out[k];
-        }
-    }
-    out.resize(keep);
-
-    std::sort
-    (
-        out.begin() + first, out.end(),
-        [](const surfaceContact& a, const surfaceContact& b)
-        {
-            return a.feature < b.feature;
-        }
-    );
 }
 
 

@@ -51,6 +51,7 @@ Description
 
 SourceFiles
     demTriMesh.C
+    demTriMeshContacts.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -62,6 +63,7 @@ SourceFiles
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace Foam
@@ -129,6 +131,45 @@ private:
 
 
     // Private member functions
+
+        //- The (cell, face) pairs of the search grid: every face within
+        //  reach of a cell's centre
+        void cellsOfFaces
+        (
+            const double reach,
+            std::vector<std::pair<std::int64_t, std::int32_t>>& cellFace
+        ) const;
+
+        //- Append to out the contacts of the sphere (x, R) with the
+        //  triangles tris[0, nTris), each touched feature once (the
+        //  first triangle that reaches it)
+        void touchedFeatures
+        (
+            const vec3& x,
+            const double R,
+            const std::int32_t* tris,
+            const std::size_t nTris,
+            std::vector<surfaceContact>& out
+        ) const;
+
+        //- Mark (feature -1) the edges and vertices of out[first, last)
+        //  seen through a touched face or edge
+        void markCovered
+        (
+            std::vector<surfaceContact>& out,
+            const std::size_t first,
+            const std::size_t last
+        ) const;
+
+        //- Mark (feature -1) all but the deepest of the contacts of
+        //  out[first, last) with nearly the same normal (ties: the lower
+        //  key)
+        static void markAlike
+        (
+            std::vector<surfaceContact>& out,
+            const std::size_t first,
+            const std::size_t last
+        );
 
         void makeTopology();
 

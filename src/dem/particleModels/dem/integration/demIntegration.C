@@ -28,6 +28,13 @@ Description
     (above about 60 wt% of quartz in water), where an 80 wt% slurry in a
     viscous liquid blew up in 50 steps.
 
+    Integration: velocity Verlet (kick-drift-kick) of translation and
+    rotation with gravity (rigidBodies.H); the damping and history
+    increments use the half-step velocities, as in LAMMPS' nve/sphere.
+    Solid spheres: \f$ m = \tfrac43\pi R^3\rho \f$,
+    \f$ I = \tfrac25 m R^2 \f$.  A solver step is split into subSteps DEM
+    steps (or, with 'auto', into as many as the time-step limit needs).
+
 \*---------------------------------------------------------------------------*/
 
 #include "dem.H"
@@ -129,6 +136,11 @@ void Foam::slurry::particleModels::dem::computeForces
 }
 
 
+// Each DEM force acts half a step in the kick at the end of its step and
+// half in the kick at the start of the next, so the impulse of the solver
+// step is the sum of the half-step kicks of the previous and the new force;
+// its mean ('dragForce') is what the fluid gets back, exactly (the liquid
+// round the particle gives up what it gains)
 bool Foam::slurry::particleModels::dem::kickAndDrift
 (
     const scalar h,
@@ -153,10 +165,9 @@ bool Foam::slurry::particleModels::dem::kickAndDrift
     sums_.resize(n);
     bodyLoad* sum = sums_.data();
 
-    // Fluid forces of a coupling, held over the step (absent: none)
+    // Fluid forces of a coupling, held over the step (absent: none);
+    // rotational periodicity: the particles that drift through a seam
     const fluidLoad fl = fluidLoads();
-
-    // Rotational periodicity: the particles that drift through a seam
     const sectorPeriodicity* sector = sector_.get();
     std::vector<vec3*> turning;
     if (sector)
@@ -178,12 +189,7 @@ bool Foam::slurry::particleModels::dem::kickAndDrift
         sum[i].T.setZero();
         if (fl.beta)
         {
-            // Each DEM force acts half a step in the kick at the end of
-            // its step and half in the kick at the start of the next, so
-            // the impulse of the solver step is the sum of the half-step
-            // kicks of the previous and the new force; its mean
-            // ('dragForce') is what the fluid gets back, exactly (the
-            // liquid round the particle gives up what it gains)
+            // (the mean of the half-step kicks: the step's impulse)
             const vec3 f = fl.force(i, v[i]);
             sum[i].F += f;
             fl.meanDrag[i] += dragWeight_*(fl.last[i] + f);

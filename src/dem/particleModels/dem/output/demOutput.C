@@ -135,17 +135,27 @@ std::string Foam::slurry::particleModels::dem::check() const
     return os.str();
 }
 
-void Foam::slurry::particleModels::dem::writeWallLoads(const scalar t)
+std::unique_ptr<Foam::OFstream>
+Foam::slurry::particleModels::dem::postProcessingFile
+(
+    const word& kind,
+    const word& file
+) const
 {
     const Time& runTime = context_.runTime;
-    const word startName = runTime.timeName(runTime.startTime().value());
+    const fileName dir =
+        runTime.path()/"postProcessing"/word(set_.name() + kind)
+       /runTime.timeName(runTime.startTime().value());
+    mkDir(dir);
+    return std::unique_ptr<OFstream>(new OFstream(dir/file));
+}
+
+
+void Foam::slurry::particleModels::dem::writeWallLoads(const scalar t)
+{
     if (!loadFile_)
     {
-        const fileName dir =
-            runTime.path()/"postProcessing"
-           /word(set_.name() + "WallLoads")/startName;
-        mkDir(dir);
-        loadFile_.reset(new OFstream(dir/"wallLoads.dat"));
+        loadFile_ = postProcessingFile("WallLoads", "wallLoads.dat");
         OFstream& os = *loadFile_;
         os  << "# Force [N] and torque [N m] of the particles of set '"
             << set_.name().c_str() << "' on each wall, mean over the"
@@ -188,17 +198,11 @@ void Foam::slurry::particleModels::dem::writeWallLoads(const scalar t)
 
 void Foam::slurry::particleModels::dem::writeContacts(const scalar t)
 {
-    const Time& runTime = context_.runTime;
-    const word startName = runTime.timeName(runTime.startTime().value());
     const std::size_t n = set_.size();
 
     if (!contactFile_)
     {
-        const fileName dir =
-            runTime.path()/"postProcessing"
-           /word(set_.name() + "Contacts")/startName;
-        mkDir(dir);
-        contactFile_.reset(new OFstream(dir/"contacts.dat"));
+        contactFile_ = postProcessingFile("Contacts", "contacts.dat");
         OFstream& os = *contactFile_;
         os  << "# Contacts of the particles of set '" << set_.name().c_str()
             << "' at the time of the line" << nl

@@ -37,6 +37,25 @@ Description
     has no hardware counters to confirm it).  Hence the default: no
     reordering by the model.
 
+    Contact search: a Verlet list of the pairs closer than the sum of
+    their radii plus a skin (pairContactList), built with the cell-linked
+    list and rebuilt when a particle has moved half the skin (or a wall
+    has moved the skin minus the largest particle displacement near it),
+    with a list of candidate walls and triangles per particle built at the
+    same time.  Each step every listed pair that may touch (its gap at the
+    build exceeds twice the largest displacement since: surely apart, and
+    skipped) is evaluated once, a SIMD pack of touching pairs at a time
+    (contactKernelBatch.H: two with SSE2, four with AVX); on one thread the force is added to both partners
+    at once, on several it is stored per pair and every particle gathers
+    its own sum (no scattered writes, no atomics).  Either way a particle
+    adds the same numbers in the same order (ascending partner), which
+    depends neither on the rebuild times nor on the thread count: runs are
+    bit-identical for any number of threads, and restarts bit-identical.
+    Contact histories are kept by particle id
+    (and by wall and feature), carried over rebuilds, reorderings and
+    restarts, and saved in checkpoints as the state sets <set>.demContacts
+    (the pairs with a history) and <set>.demWallContacts.
+
 \*---------------------------------------------------------------------------*/
 
 #include "dem.H"
