@@ -15,63 +15,54 @@
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
-const Foam::wordList Foam::slurry::dem::materialTable::normalModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::normalModelNames
 {
     "hertz"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::tangentialModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::tangentialModelNames
 {
     "mindlin", "none"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::dampingModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::dampingModelNames
 {
     "viscoelastic", "none"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::rollingModelNames
+const Foam::wordList Foam::slurry::granular::materialTable::rollingModelNames
 {
     "epsd", "constantTorque", "none"
 };
 
-const Foam::wordList Foam::slurry::dem::materialTable::entryNames
+const Foam::wordList Foam::slurry::granular::materialTable::entryNames
 {
     "normalModel", "tangentialModel", "dampingModel", "rollingModel",
     "allowAttraction", "materials", "interactions"
 };
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * //
 
-namespace
-{
-
-bool isPunct(const Foam::token& t, const Foam::token::punctuationToken p)
-{
-    return t.isPunctuation() && t.pToken() == p;
-}
-
-
-//- Text of the pair as it is written in the interactions list (streamed
-//  as const char*, so without quotes)
-std::string pairText(const Foam::word& a, const Foam::word& b)
+std::string Foam::slurry::granular::materialTable::pairText
+(
+    const word& a,
+    const word& b
+)
 {
     return "(" + a + " " + b + ")";
 }
 
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-const Foam::word& Foam::slurry::dem::modelName(normalModel)
+const Foam::word& Foam::slurry::granular::modelName(normalModel)
 {
     return materialTable::normalModelNames[0];
 }
 
 
-const Foam::word& Foam::slurry::dem::modelName(tangentialModel m)
+const Foam::word& Foam::slurry::granular::modelName(tangentialModel m)
 {
     return materialTable::tangentialModelNames
     [
@@ -80,7 +71,7 @@ const Foam::word& Foam::slurry::dem::modelName(tangentialModel m)
 }
 
 
-const Foam::word& Foam::slurry::dem::modelName(dampingModel m)
+const Foam::word& Foam::slurry::granular::modelName(dampingModel m)
 {
     return materialTable::dampingModelNames
     [
@@ -89,7 +80,7 @@ const Foam::word& Foam::slurry::dem::modelName(dampingModel m)
 }
 
 
-const Foam::word& Foam::slurry::dem::modelName(rollingModel m)
+const Foam::word& Foam::slurry::granular::modelName(rollingModel m)
 {
     const label i =
         m == rollingModel::epsd ? 0
@@ -101,7 +92,7 @@ const Foam::word& Foam::slurry::dem::modelName(rollingModel m)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::slurry::dem::materialTable::readModels(const dictionary& dict)
+void Foam::slurry::granular::materialTable::readModels(const dictionary& dict)
 {
     input::readChoice(dict, "normalModel", normalModelNames);
     law_.normal = normalModel::hertz;
@@ -130,7 +121,7 @@ void Foam::slurry::dem::materialTable::readModels(const dictionary& dict)
 }
 
 
-void Foam::slurry::dem::materialTable::readMaterials(const dictionary& dict)
+void Foam::slurry::granular::materialTable::readMaterials(const dictionary& dict)
 {
     const dictionary& mats = input::subDict(dict, "materials");
 
@@ -181,7 +172,7 @@ void Foam::slurry::dem::materialTable::readMaterials(const dictionary& dict)
                         << exit(FatalIOError);
                 }
             }
-            p.youngsModulus = dem::rigid;
+            p.youngsModulus = granular::rigid;
             p.poissonsRatio = 0;
         }
         else
@@ -209,8 +200,8 @@ void Foam::slurry::dem::materialTable::readMaterials(const dictionary& dict)
 }
 
 
-Foam::slurry::dem::pairCoeffs
-Foam::slurry::dem::materialTable::readInteraction(const dictionary& d) const
+Foam::slurry::granular::pairCoeffs
+Foam::slurry::granular::materialTable::readInteraction(const dictionary& d) const
 {
     input::checkEntries(d, {"restitution", "friction", "rollingFriction"});
 
@@ -265,7 +256,7 @@ Foam::slurry::dem::materialTable::readInteraction(const dictionary& d) const
 }
 
 
-Foam::label Foam::slurry::dem::materialTable::findMaterial
+Foam::label Foam::slurry::granular::materialTable::findMaterial
 (
     const word& name
 ) const
@@ -281,210 +272,9 @@ Foam::label Foam::slurry::dem::materialTable::findMaterial
 }
 
 
-void Foam::slurry::dem::materialTable::readInteractions
-(
-    const dictionary& dict
-)
-{
-    const label n = names_.size();
-
-    const entry* ePtr = dict.findEntry("interactions", keyType::LITERAL);
-    if (!ePtr)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Missing entry 'interactions' in dictionary " << dict.name()
-            << nl << exit(FatalIOError);
-    }
-    if (ePtr->isDict())
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'interactions' in dictionary " << dict.name()
-            << " must be a list, e.g." << nl
-            << "    interactions" << nl
-            << "    (" << nl
-            << "        default        { restitution 0.3; friction 0.5; }"
-            << nl
-            << "        (quartz steel) { restitution 0.3; friction 0.3; }"
-            << nl << "    );" << nl << exit(FatalIOError);
-    }
-
-    ITstream& is = ePtr->stream();
-    const std::string whereText =
-        "the list 'interactions' in dictionary " + dict.name();
-    const char* where = whereText.c_str();
-
-    token t(is);
-    if (!isPunct(t, token::BEGIN_LIST))
-    {
-        FatalIOErrorInFunction(is)
-            << "Expected '(' to start " << where
-            << ", found " << t.info() << nl << exit(FatalIOError);
-    }
-
-    bool haveDefault = false;
-    pairCoeffs deflt;
-    std::vector<pairCoeffs> own(n*n);
-    std::vector<char> given(n*n, 0);
-    std::vector<std::string> givenAs(n*n);
-
-    while (true)
-    {
-        token key(is);
-        if (isPunct(key, token::END_LIST))
-        {
-            break;
-        }
-        if (!key.good() || is.eof())
-        {
-            FatalIOErrorInFunction(is)
-                << "Unexpected end of " << where
-                << " (missing ')'?)" << nl << exit(FatalIOError);
-        }
-
-        label ia = -1, ib = -1;
-        std::string pairName;
-
-        if (key.isWord() && key.wordToken() == "default")
-        {
-            pairName = "default";
-        }
-        else if (isPunct(key, token::BEGIN_LIST))
-        {
-            token ta(is), tb(is), tc(is);
-            if (!ta.isWord() || !tb.isWord() || !isPunct(tc, token::END_LIST))
-            {
-                FatalIOErrorInFunction(is)
-                    << "Expected '(materialA materialB)' in " << where
-                    << nl << exit(FatalIOError);
-            }
-            const word& a = ta.wordToken();
-            const word& b = tb.wordToken();
-            pairName = pairText(a, b);
-            ia = findMaterial(a);
-            ib = findMaterial(b);
-            for (const word& m : {a, b})
-            {
-                if (findMaterial(m) < 0)
-                {
-                    FatalIOErrorInFunction(is)
-                        << "Unknown material '" << m << "' in the pair "
-                        << pairName.c_str() << " of " << where << nl
-                        << "Valid materials are: " << flatOutput(names_)
-                        << nl << exit(FatalIOError);
-                }
-            }
-        }
-        else
-        {
-            FatalIOErrorInFunction(is)
-                << "Expected 'default' or '(materialA materialB)' in "
-                << where << ", found " << key.info() << nl
-                << exit(FatalIOError);
-        }
-
-        token open(is);
-        if (!isPunct(open, token::BEGIN_BLOCK))
-        {
-            FatalIOErrorInFunction(is)
-                << "Expected '{' after " << pairName.c_str() << " in "
-                << where << ", found " << open.info() << nl
-                << exit(FatalIOError);
-        }
-        is.putBack(open);
-
-        // Scoped name for messages (a fileName keeps the parentheses)
-        const fileName scope
-        (
-            ia < 0
-          ? string("interactions.default")
-          : string("interactions.(" + names_[ia] + "," + names_[ib] + ")")
-        );
-        const dictionary d(scope, dict, is);
-        const pairCoeffs c = readInteraction(d);
-
-        if (ia < 0)
-        {
-            if (haveDefault)
-            {
-                FatalIOErrorInFunction(is)
-                    << "The default interaction is given twice in "
-                    << where << nl << exit(FatalIOError);
-            }
-            haveDefault = true;
-            deflt = c;
-        }
-        else
-        {
-            if (given[ia*n + ib])
-            {
-                FatalIOErrorInFunction(is)
-                    << "The interaction of " << pairName.c_str() << " in "
-                    << where << " is given twice (also as "
-                    << givenAs[ia*n + ib].c_str() << ")" << nl
-                    << exit(FatalIOError);
-            }
-            for (const label k : {ia*n + ib, ib*n + ia})
-            {
-                own[k] = c;
-                given[k] = 1;
-                givenAs[k] = pairName;
-            }
-        }
-    }
-
-    // Fill the table
-    pairs_.assign(n*n, pairCoeffs());
-    defined_.assign(n*n, 0);
-
-    for (label i = 0; i < n; ++i)
-    {
-        for (label j = 0; j < n; ++j)
-        {
-            const label k = i*n + j;
-            pairCoeffs c;
-            if (given[k])
-            {
-                c = own[k];
-                defined_[k] = 1;
-            }
-            else if (haveDefault)
-            {
-                c = deflt;
-                defined_[k] = 1;
-            }
-            else if (hasDensity(i) || hasDensity(j))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "No interaction for the material pair "
-                    << pairText(names_[i], names_[j]).c_str() << " in "
-                    << where << " and no default" << nl
-                    << "Add an entry "
-                    << pairText(names_[i], names_[j]).c_str()
-                    << " { ... } or default { ... } to the list" << nl
-                    << exit(FatalIOError);
-            }
-
-            const materialProperties& a = materials_[i];
-            const materialProperties& b = materials_[j];
-            c.Ystar = effectiveYoungsModulus
-            (
-                a.youngsModulus, a.poissonsRatio,
-                b.youngsModulus, b.poissonsRatio
-            );
-            c.Gstar = effectiveShearModulus
-            (
-                a.youngsModulus, a.poissonsRatio,
-                b.youngsModulus, b.poissonsRatio
-            );
-            pairs_[k] = c;
-        }
-    }
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::slurry::dem::materialTable::materialTable(const dictionary& dict)
+Foam::slurry::granular::materialTable::materialTable(const dictionary& dict)
 {
     readModels(dict);
     readMaterials(dict);
@@ -494,7 +284,7 @@ Foam::slurry::dem::materialTable::materialTable(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::slurry::dem::materialTable::index(const word& name) const
+Foam::label Foam::slurry::granular::materialTable::index(const word& name) const
 {
     const label i = findMaterial(name);
     if (i < 0)
@@ -508,7 +298,7 @@ Foam::label Foam::slurry::dem::materialTable::index(const word& name) const
 }
 
 
-Foam::scalar Foam::slurry::dem::materialTable::rayleighTimeStep
+Foam::scalar Foam::slurry::granular::materialTable::rayleighTimeStep
 (
     const label i,
     const scalar R
@@ -522,7 +312,7 @@ Foam::scalar Foam::slurry::dem::materialTable::rayleighTimeStep
             << " it needs a density and finite elastic moduli" << nl
             << exit(FatalError);
     }
-    return dem::rayleighTimeStep
+    return granular::rayleighTimeStep
     (
         R,
         m.density,
@@ -532,7 +322,7 @@ Foam::scalar Foam::slurry::dem::materialTable::rayleighTimeStep
 }
 
 
-Foam::scalar Foam::slurry::dem::materialTable::contactTime
+Foam::scalar Foam::slurry::granular::materialTable::contactTime
 (
     const label i, const scalar Ri, const scalar mi,
     const label j, const scalar Rj, const scalar mj,
@@ -549,7 +339,7 @@ Foam::scalar Foam::slurry::dem::materialTable::contactTime
 }
 
 
-void Foam::slurry::dem::materialTable::writeInfo(Ostream& os) const
+void Foam::slurry::granular::materialTable::writeInfo(Ostream& os) const
 {
     os  << "    normalModel     " << modelName(law_.normal) << nl
         << "    tangentialModel " << modelName(law_.tangential) << nl

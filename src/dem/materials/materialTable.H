@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::materialTable
+    Foam::slurry::granular::materialTable
 
 Description
     The DEM contact model of a case (constant/demProperties): which parts
@@ -104,11 +104,12 @@ Usage
 
 SourceFiles
     materialTable.C
+    materialTableInteractions.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_materialTable_H
-#define slurry_dem_materialTable_H
+#ifndef slurry_granular_materialTable_H
+#define slurry_granular_materialTable_H
 
 #include "contactLaw.H"
 #include "dictionary.H"
@@ -120,14 +121,14 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- Bulk properties of one material
 struct materialProperties
 {
     double density = 0;         //!< [kg/m^3]; 0: not given (walls only)
-    double youngsModulus = 0;   //!< [Pa]; dem::rigid if rigid
+    double youngsModulus = 0;   //!< [Pa]; granular::rigid if rigid
     double poissonsRatio = 0;   //!< [-]
 };
 
@@ -157,11 +158,61 @@ class materialTable
         void readMaterials(const dictionary& dict);
         void readInteractions(const dictionary& dict);
 
+        //- The list 'interactions' of dict, checked to be a list
+        ITstream& interactionsStream(const dictionary& dict) const;
+
+        //- The material pair of an interaction's key (default: -1 -1)
+        //  and its name for messages
+        void readPairKey
+        (
+            ITstream& is,
+            const token& key,
+            const char* where,
+            label& ia,
+            label& ib,
+            std::string& pairName
+        ) const;
+
+        //- The interactions read: the default and the pairs' own (both
+        //  orders of a pair), with the names they were given as
+        struct givenInteractions
+        {
+            bool haveDefault = false;
+            pairCoeffs deflt;
+            std::vector<pairCoeffs> own;
+            std::vector<char> given;
+            std::vector<std::string> givenAs;
+        };
+
+        //- Store the interaction c of the pair (ia, ib) (-1: default)
+        void storeInteraction
+        (
+            ITstream& is,
+            const char* where,
+            const label ia,
+            const label ib,
+            const std::string& pairName,
+            const pairCoeffs& c,
+            givenInteractions& g
+        ) const;
+
+        //- The table from the interactions given
+        void fillPairs
+        (
+            const dictionary& dict,
+            const char* where,
+            const givenInteractions& g
+        );
+
         //- The interaction properties of one entry
         pairCoeffs readInteraction(const dictionary& d) const;
 
         //- Index of a material named in dictionary/stream context
         label findMaterial(const word& name) const;
+
+        //- Text of the pair as it is written in the interactions list
+        //  (streamed as const char*, so without quotes)
+        static std::string pairText(const word& a, const word& b);
 
 
 public:
@@ -230,7 +281,7 @@ public:
         scalar rayleighTimeStep(const label i, const scalar R) const;
 
         //- Duration of an elastic Hertz impact between body i (radius Ri,
-        //  mass mi) and body j (use dem::rigid for a plane's radius and a
+        //  mass mi) and body j (use granular::rigid for a plane's radius and a
         //  wall's mass) at normal approach speed v
         scalar contactTime
         (
@@ -256,7 +307,7 @@ const word& modelName(rollingModel m);
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

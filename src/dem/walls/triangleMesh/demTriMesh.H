@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::triMesh
+    Foam::slurry::granular::triMesh
 
 Description
     A triangulated wall for DEM contacts (read from STL/OBJ by the
@@ -41,7 +41,7 @@ Description
     Every contact carries the key of its feature (face f: f; edge e:
     nFaces + e; vertex v: nFaces + nEdges + v), by which the DEM model keeps
     its tangential history; a contact that moves to a neighbouring feature
-    inherits the history (see demWallContacts.H).
+    inherits the history (see wallContactList.H).
 
     Search grid: cells of width h >= margin over the bounding box grown by
     the margin; a triangle is listed in every cell whose centre is within
@@ -51,34 +51,27 @@ Description
 
 SourceFiles
     demTriMesh.C
+    demTriMeshContacts.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demTriMesh_H
-#define slurry_dem_demTriMesh_H
+#ifndef slurry_granular_demTriMesh_H
+#define slurry_granular_demTriMesh_H
 
 #include "demTriangle.H"
+#include "surfaceContact.H"
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
-
-//- One contact of a sphere with a triangulated surface
-struct meshContact
-{
-    std::int64_t feature = 0;       //!< key of the feature (see triMesh)
-    vec3 point = vec3::Zero();      //!< closest point on the surface
-    vec3 normal = vec3::UnitZ();    //!< unit, from the surface to the centre
-    double distance = 0;            //!< centre to point
-};
-
 
 /*---------------------------------------------------------------------------*\
                            Class triMesh Declaration
@@ -139,12 +132,51 @@ private:
 
     // Private member functions
 
+        //- The (cell, face) pairs of the search grid: every face within
+        //  reach of a cell's centre
+        void cellsOfFaces
+        (
+            const double reach,
+            std::vector<std::pair<std::int64_t, std::int32_t>>& cellFace
+        ) const;
+
+        //- Append to out the contacts of the sphere (x, R) with the
+        //  triangles tris[0, nTris), each touched feature once (the
+        //  first triangle that reaches it)
+        void touchedFeatures
+        (
+            const vec3& x,
+            const double R,
+            const std::int32_t* tris,
+            const std::size_t nTris,
+            std::vector<surfaceContact>& out
+        ) const;
+
+        //- Mark (feature -1) the edges and vertices of out[first, last)
+        //  seen through a touched face or edge
+        void markCovered
+        (
+            std::vector<surfaceContact>& out,
+            const std::size_t first,
+            const std::size_t last
+        ) const;
+
+        //- Mark (feature -1) all but the deepest of the contacts of
+        //  out[first, last) with nearly the same normal (ties: the lower
+        //  key)
+        static void markAlike
+        (
+            std::vector<surfaceContact>& out,
+            const std::size_t first,
+            const std::size_t last
+        );
+
         void makeTopology();
 
         //- Whether key is among the contacts [first, last) of out
         static bool hasKey
         (
-            const std::vector<meshContact>& out,
+            const std::vector<surfaceContact>& out,
             std::size_t first,
             std::size_t last,
             std::int64_t key
@@ -235,14 +267,14 @@ public:
             double R,
             const std::int32_t* tris,
             std::size_t nTris,
-            std::vector<meshContact>& out
+            std::vector<surfaceContact>& out
         ) const;
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 

@@ -2,7 +2,7 @@
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Class
-    Foam::slurry::dem::pairContactList
+    Foam::slurry::granular::pairContactList
 
 Description
     The persistent list of particle pairs of a DEM set that may touch, with
@@ -30,7 +30,7 @@ Description
     Rotational periodicity (enableTurns()): the positions of the search
     are those of the particles, x[0, n), then of their images, x[n ..),
     image g being particle source[g] turned by turn[g] sector angles
-    about the axis (rotationalImages).  A pair (i, image g) stands for
+    about the axis (sectorImages).  A pair (i, image g) stands for
     the contact of i with the image of source[g]; the canonical form of
     a contact across a seam is the one whose turn t, taken in
     (-S/2, S/2] for S sectors, is positive (both views when t = S/2: the
@@ -48,15 +48,17 @@ Description
     run writes the same checkpoints as an uninterrupted one, bit for bit.
 
 SourceFiles
-    demPairContacts.C
+    pairContactList.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_dem_demPairContacts_H
-#define slurry_dem_demPairContacts_H
+#ifndef slurry_granular_pairContactList_H
+#define slurry_granular_pairContactList_H
 
 #include "particleSet.H"
 #include "cellLinkedList.H"
+#include "sectorImages.H"
+#include "threadBlocks.H"
 
 #include <Eigen/Dense>
 
@@ -64,7 +66,7 @@ namespace Foam
 {
 namespace slurry
 {
-namespace dem
+namespace granular
 {
 
 //- The images appended to the positions of a pair list build (none:
@@ -77,6 +79,18 @@ struct pairImageSet
 
     //- Number of sectors round the axis
     int sectors = 0;
+
+    //- No images
+    pairImageSet() = default;
+
+    //- The images of a choice of positive turns
+    explicit pairImageSet(const sectorImages& images)
+    :
+        source(images.sources()),
+        turn(images.turnsOf()),
+        size(images.nImages()),
+        sectors(int(images.sector().sectors()))
+    {}
 };
 
 
@@ -122,6 +136,73 @@ private:
 
         std::size_t nBuilds_;
         std::size_t nCarried_;
+
+
+    // Private member functions
+
+        //- A history of the state carried to the build: the current
+        //  index of its partner, its index in the state, its turn and
+        //  whether it is stored as the partner's side
+        struct carried
+        {
+            std::uint32_t partner;
+            std::uint32_t old;
+            std::int32_t turn;
+            bool flip;
+        };
+
+        //- The histories of the state by the current index of the
+        //  partner with the smaller index (a pair across a seam: by its
+        //  first partner, the pair as stored): rows[start[p] ..)
+        void carriedRows
+        (
+            const std::int64_t* id,
+            const std::size_t n,
+            std::vector<std::size_t>& start,
+            std::vector<carried>& rows
+        ) const;
+
+        //- The partners within the skin of each particle, each thread's
+        //  rows (ascending in j) in its buffer, their counts per particle
+        static void searchRows
+        (
+            cellLinkedList& cells,
+            const vec3* x,
+            const double* R,
+            const std::int64_t* id,
+            const std::size_t n,
+            const double skin,
+            const imageSet& images,
+            const threadBlocks& blocks,
+            std::vector<std::vector<std::uint32_t>>& buffers,
+            std::vector<std::size_t>& counts
+        );
+
+        //- The listed pairs of a build and their histories (the next
+        //  state)
+        struct builtRows
+        {
+            std::vector<std::int64_t> I, J, T;
+            std::vector<vec3> S, M;
+        };
+
+        //- The pairs of the rows found (first_, second_, rowStart_
+        //  sized) with the histories carried; their number returned
+        std::size_t fillRows
+        (
+            const std::int64_t* id,
+            const std::size_t n,
+            const imageSet& images,
+            const threadBlocks& blocks,
+            const std::vector<std::vector<std::uint32_t>>& buffers,
+            const std::vector<std::size_t>& oldStart,
+            const std::vector<carried>& oldRows,
+            builtRows& rows
+        );
+
+        //- Pairs by their second partner (particle or image), ascending
+        //  in the first
+        void indexSecondPartners(const std::size_t nAll);
 
 
 public:
@@ -258,7 +339,7 @@ inline int canonicalTurn(int k, const int sectors)
     return k;
 }
 
-} // End namespace dem
+} // End namespace granular
 } // End namespace slurry
 } // End namespace Foam
 
