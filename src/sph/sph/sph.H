@@ -29,7 +29,7 @@ Description
         \f$ \frac{1}{2(d+2)}[\nabla^2 v + 2\nabla(\nabla\cdot v)] \f$ times
         \f$ 2\mu/\rho \f$ for uniform viscosity, so this xi recovers
         \f$ \mu\nabla^2 v/\rho \f$ in incompressible flow (derivation in
-        the README; proved by the Poiseuille and Couette tests);
+        doc/sph.md; proved by the Poiseuille and Couette tests);
       - morris (Morris, Fox & Zhu 1997):
         \f$ \sum_b m_b \frac{\mu_a+\mu_b}{\rho_a\rho_b}
             \frac{r_{ab}\cdot\nabla_a W_{ab}}{r_{ab}^2+\eta^2} v_{ab} \f$.
