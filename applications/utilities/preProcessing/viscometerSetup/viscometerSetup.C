@@ -8,6 +8,10 @@ Group
     grpSlurryPreProcessing
 
 Description
+    Refuses a case whose system/controlDict selects no function object of
+    type viscometer (the speed schedule: without it the bob never turns),
+    naming the entry to add.
+
     Turns the description of a virtual coaxial-cylinder viscometer,
     constant/viscometerProperties, into its geometry: writes
     constant/viscometerGeometry, one dictionary 'viscometer' that the
@@ -18,8 +22,8 @@ Description
         bob's rim speed at the fastest speed, so c0 = 10 V): for
         sphProperties;
       - sphWalls {bob cup}: the bob turns with the drive 'bob' that the
-        solver's speed schedule sets (viscometerControl), the cup is
-        fixed;
+        speed schedule sets (the 'viscometer' function object of
+        system/controlDict, viscometerControl), the cup is fixed;
       - fill {gap}: the annulus of liquid for system/fillDict;
       - gravity, immersedLength, bottomGap (cupAndBob3D);
       - with solids (solidsMassFraction > 0, every scene):
@@ -146,6 +150,34 @@ int main(int argc, char *argv[])
             IOobject::NO_WRITE
         )
     );
+
+    // The speed schedule is the controlDict's 'viscometer' function
+    // object: without it the bob would never turn
+    bool scheduled = false;
+    if (const dictionary* fns = runTime.controlDict().findDict("functions"))
+    {
+        for (const entry& e : *fns)
+        {
+            scheduled = scheduled
+             || (
+                    e.isDict()
+                 && e.dict().getOrDefault<word>("type", "") == "viscometer"
+                );
+        }
+    }
+    if (!scheduled)
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Dictionary " << runTime.controlDict().name() << " has no"
+            << " function object of type viscometer: the speed schedule of "
+            << dict.name() << " would not run and the bob would not turn."
+            << nl << "Add to system/controlDict:" << nl
+            << "    functions" << nl << "    {" << nl
+            << "        viscometer" << nl << "        {" << nl
+            << "            type    viscometer;" << nl
+            << "            libs    (\"libslurryFunctionObjects.so\");" << nl
+            << "        }" << nl << "    }" << nl << exit(FatalIOError);
+    }
 
     const slurry::viscometer::viscometerGeometry geometry(dict, runTime);
     const fileName file =
