@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphDemSolver.H"
+#include "vectorString.H"
 #include "domainInput.H"
 #include "inputChecks.H"
 #include "cellLinkedList.H"
@@ -22,10 +23,7 @@ double Foam::slurry::sphDemSolver::secondsSince(const clock::time_point t0)
 
 std::string Foam::slurry::sphDemSolver::str(const vec3& v)
 {
-    std::ostringstream os;
-    os.precision(10);
-    os << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
-    return os.str();
+    return vectorString(v, 10);
 }
 
 

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphNeighbourSearch.H"
-#include "sphFormat.H"
+#include "vectorString.H"
 
 #include <algorithm>
 #include <chrono>
@@ -55,7 +55,7 @@ void Foam::slurry::sphNeighbourSearch::checkImages(const std::size_t nF) const
             FatalIOErrorInFunction(dict_)
                 << "The image across the seam of rotational periodicity"
                 << " of a particle lies at "
-                << sphFormat::str(allX_[k]).c_str()
+                << vectorString(allX_[k]).c_str()
                 << ", outside the domain of constant/sphDemProperties:"
                 << " the domain must hold the sector and 2h = " << 2*h_
                 << " m beyond its seams (and the walls' dummies)" << nl

@@ -9,11 +9,10 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sph.H"
-#include "sphFormat.H"
+#include "vectorString.H"
 
 #include <sstream>
 
-using Foam::slurry::sphFormat::str;
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -44,7 +43,7 @@ std::string Foam::slurry::particleModels::sph::densityCheck() const
     }
     std::ostringstream os;
     os  << "density blow-up: particle " << set_.id()[bad] << " at "
-        << str(x[bad]) << " has density " << rho[bad]
+        << vectorString(x[bad]) << " has density " << rho[bad]
         << " kg/m^3, outside rho0 (1 +- " << settings_.maxDensityVariation
         << ") = [" << lo << ", " << hi << "] (speed of sound "
         << settings_.eos.c0 << " m/s too low, or time step too large?)";
@@ -74,7 +73,7 @@ std::string Foam::slurry::particleModels::sph::speedCheck() const
         return std::string();
     }
     std::ostringstream os;
-    os  << "particle " << set_.id()[fast] << " at " << str(x[fast])
+    os  << "particle " << set_.id()[fast] << " at " << vectorString(x[fast])
         << " moves at " << v[fast].norm() << " m/s, faster than the"
         << " speed of sound " << settings_.eos.c0 << " m/s (the weakly"
         << " compressible liquid has broken down there)";
@@ -104,7 +103,7 @@ std::string Foam::slurry::particleModels::sph::wallCheck() const
             const double dist = walls[w].signedDistance(x[crossed], p);
             std::ostringstream os;
             os  << "particle " << set_.id()[crossed] << " at "
-                << str(x[crossed]) << " crossed wall '"
+                << vectorString(x[crossed]) << " crossed wall '"
                 << walls[w].name() << "' (" << -dist
                 << " m behind it)";
             return os.str();

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dummyWalls.H"
-#include "sphFormat.H"
+#include "vectorString.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -48,7 +48,7 @@ void Foam::slurry::dummyWalls::wrapIntoDomain
             FatalIOErrorInFunction(sphDict)
                 << "Dummy particles of wall '" << walls_[w].name()
                 << "' (to " << wallDepth << " m behind it) reach "
-                << sphFormat::str(x0_[k]).c_str()
+                << vectorString(x0_[k]).c_str()
                 << ", outside the domain of constant/sphDemProperties:"
                 << " enlarge the domain by " << wallDepth
                 << " m beyond the wall" << nl << exit(FatalIOError);

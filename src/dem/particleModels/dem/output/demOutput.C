@@ -21,6 +21,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "dem.H"
+#include "vectorString.H"
 #include "Time.H"
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
@@ -33,10 +34,7 @@ namespace
 
 std::string str(const Foam::slurry::vec3& v)
 {
-    std::ostringstream os;
-    os.precision(8);
-    os << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
-    return os.str();
+    return Foam::slurry::vectorString(v, 8);
 }
 
 } // End anonymous namespace

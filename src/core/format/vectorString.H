@@ -1,16 +1,20 @@
 /*---------------------------------------------------------------------------*\
   slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
 -------------------------------------------------------------------------------
-Namespace
-    Foam::slurry::sphFormat
+Function
+    Foam::slurry::vectorString
 
 Description
-    A point as "(x y z)" for the messages of the SPH model.
+    A point or vector as "(x y z)" to a given number of significant digits
+    (the stream default, 6, unless told), for messages and logs.
+
+SourceFiles
+    vectorString.H
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef slurry_sphFormat_H
-#define slurry_sphFormat_H
+#ifndef slurry_vectorString_H
+#define slurry_vectorString_H
 
 #include "particleField.H"
 
@@ -21,17 +25,16 @@ namespace Foam
 {
 namespace slurry
 {
-namespace sphFormat
-{
 
-inline std::string str(const vec3& v)
+inline std::string vectorString(const vec3& v, const int digits = 6)
 {
     std::ostringstream os;
+    os.precision(digits);
     os << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
     return os.str();
 }
 
-} // End namespace sphFormat
+
 } // End namespace slurry
 } // End namespace Foam
 
