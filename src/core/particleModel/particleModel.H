@@ -164,6 +164,18 @@ public:
             return false;
         }
 
+        //- The part of loadOnWall that the solids' suspension stress
+        //  gives (in the liquid's viscosity); false if none
+        virtual bool suspensionLoadOnWall
+        (
+            const word& wallName,
+            vec3& force,
+            vec3& torque
+        ) const
+        {
+            return false;
+        }
+
         //- Surfaces of the model's walls (reference frame) for VTK output;
         //  index labels the wall of each face
         virtual void wallSurfaces

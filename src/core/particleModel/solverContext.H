@@ -34,13 +34,16 @@ namespace slurry
 
 class sectorPeriodicity;
 
-//- The sets a coupling joins (null: none) and, in 2D, the thickness of
-//  the layer the solids stand for (1 in 3D)
+//- The sets a coupling joins (null: none), in 2D the thickness of the
+//  layer the solids stand for (1 in 3D), and whether the coupling gives
+//  the liquid the solids' suspension stress (the fields
+//  fields::relativeViscosity and fields::shearRateFactor on the fluid)
 struct couplingRoles
 {
     const particleSet* fluid = nullptr;
     const particleSet* solids = nullptr;
     scalar depth = 1;
+    bool suspensionStress = false;
 
     bool coupled(const particleSet& set) const
     {

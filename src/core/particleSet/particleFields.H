@@ -57,6 +57,11 @@ inline constexpr fieldKey<double> shearRate{"shearRate"};      // [1/s]
 inline constexpr fieldKey<double> fluidFraction{"fluidFraction"};  // [-]
 inline constexpr fieldKey<vec3> couplingForce{"couplingForce"};    // [N]
 
+// The coupling's suspension stress: on the liquid (suspensionViscosity)
+inline constexpr fieldKey<double> relativeViscosity{"relativeViscosity"}; // [-]
+inline constexpr fieldKey<double> shearRateFactor{"shearRateFactor"};     // [-]
+inline constexpr fieldKey<double> carrierViscosity{"carrierViscosity"};   // [Pa s]
+
 // The coupling: on the solids
 inline constexpr fieldKey<vec3> fluidVelocity{"fluidVelocity"};    // [m/s]
 inline constexpr fieldKey<double> fluidDensity{"fluidDensity"};    // [kg/m^3]

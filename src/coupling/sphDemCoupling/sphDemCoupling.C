@@ -5,6 +5,7 @@
 #include "sphDemCoupling.H"
 #include "inputChecks.H"
 #include "fluidFractionSweeps.H"
+#include "particleFields.H"
 #include "mathematicalConstants.H"
 #include "OSspecific.H"
 
@@ -124,6 +125,15 @@ void Foam::slurry::sphDemCoupling::fluidFraction()
             );
         }
     );
+    if (suspensionStress())
+    {
+        suspension_.factors
+        (
+            fluid_.get(fields::fluidFraction).begin(), fluid_.size(),
+            fluid_.get(fields::relativeViscosity).begin(),
+            fluid_.get(fields::shearRateFactor).begin()
+        );
+    }
 }
 
 
@@ -159,6 +169,7 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     fluid_(findSet(sets, dict_, "fluid")),
     solids_(findSet(sets, dict_, "solids")),
     drag_(dragModel::New(dict_)),
+    suspension_(dict_.subOrEmptyDict("suspensionStress")),
     sector_(sector),
     fluidImages_(sector.get()),
     solidImages_(sector.get()),
@@ -172,7 +183,7 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
         dict_,
         {
             "coupling", "fluid", "solids", "dragModel", "dragViscosity",
-            "fluidFraction", "depth"
+            "fluidFraction", "depth", "suspensionStress"
         },
         true
     );
@@ -251,6 +262,14 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
         // semi-implicit exchange (the liquid round a sphere gives up the
         // momentum the sphere gains)
         solids_.add<double>("fluidDensity", noFlags, 0.0);
+    }
+    if (suspensionStress())
+    {
+        // (the sph model mixes its viscosity from them; restart: the drag
+        // of the first step reads the carrier's viscosity)
+        fluid_.add(fields::relativeViscosity, output, 1.0);
+        fluid_.add(fields::shearRateFactor, noFlags, 1.0);
+        fluid_.add(fields::carrierViscosity, outputAndRestart, 0.0);
     }
 }
 
@@ -366,7 +385,11 @@ void Foam::slurry::sphDemCoupling::beforeStep()
     const double* mF = fluid_.get<double>("mass").begin();
     const double* rhoF = fluid_.get<double>("density").begin();
     const double* pF = fluid_.get<double>("pressure").begin();
-    const double* muF = fluid_.get<double>("viscosity").begin();
+    // (the drag: the carrier's own viscosity, not the mixture's)
+    const double* muF =
+        suspensionStress()
+      ? fluid_.get(fields::carrierViscosity).begin()
+      : fluid_.get(fields::viscosity).begin();
     const double* epsF =
         (mode_ == mode::twoWay)
       ? fluid_.get<double>("fluidFraction").begin()
@@ -552,6 +575,11 @@ void Foam::slurry::sphDemCoupling::writeInfo(Ostream& os) const
             << ", h_c " << kernel_->h() << " m (support "
             << kernel_->support() << " m), epsMin " << kernel_->epsMin()
             << nl;
+    }
+    if (mode_ == mode::twoWay)
+    {
+        os  << "    ";
+        suspension_.writeInfo(os);
     }
     if (domain_.dimension() == 2)
     {

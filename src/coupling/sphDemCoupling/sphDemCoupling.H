@@ -73,7 +73,19 @@ Usage
             hByD        2.5;        // h_c over the largest diameter (or h [m])
             epsMin      0.3;
         }
+        suspensionStress            // optional (suspensionViscosity.H)
+        {
+            relativeViscosity   BoyerHydrodynamic;  // none: no stress
+        }
     \endverbatim
+
+    Suspension stress (twoWay; suspensionViscosity): the disturbance flow
+    round the solids, which the unresolved liquid does not resolve, is
+    given to the liquid as the mixture's viscosity, mu_r(phi) times the
+    carrier's at the local shear rate, with phi = 1 - eps at every fluid
+    particle.  The drag on the solids takes the carrier's own viscosity.
+    By default the hydrodynamic part of Boyer et al. (2011); the DEM
+    contacts carry the contact part.
 
 SourceFiles
     sphDemCoupling.C
@@ -90,6 +102,7 @@ SourceFiles
 #include "sectorImages.H"
 #include "dragModel.H"
 #include "rheologyModel.H"
+#include "suspensionViscosity.H"
 #include "IOdictionary.H"
 #include "Time.H"
 
@@ -126,6 +139,9 @@ private:
         //  the local apparent viscosity of the liquid)
         autoPtr<rheologyModel> slipRheology_;
         std::unique_ptr<couplingKernel> kernel_;
+
+        //- The solids' suspension stress, carried by the liquid (twoWay)
+        suspensionViscosity suspension_;
 
         std::unique_ptr<cellLinkedList> fluidCells_;
         std::unique_ptr<cellLinkedList> solidCells_;
@@ -168,7 +184,8 @@ private:
         //- Sphere volumes, and the volumes per depth for eps (2D)
         void updateVolumes();
 
-        //- eps at the fluid particles (twoWay)
+        //- eps at the fluid particles (twoWay), and from it the factors
+        //  of the suspension stress
         void fluidFraction();
 
 
@@ -198,6 +215,13 @@ public:
         //- 2D: the thickness of the layer the solids stand for [m]
         //  (3D: 1, the solids are what they are)
         double depth() const { return depth_; }
+
+        //- True if the liquid carries the solids' suspension stress (the
+        //  fields relativeViscosity and shearRateFactor on the fluid)
+        bool suspensionStress() const
+        {
+            return mode_ == mode::twoWay && suspension_.active();
+        }
 
         //- After the state is loaded, before the models start: the fluid
         //  fraction, and on a fresh start the liquid's mass and density

@@ -356,6 +356,10 @@ void Foam::slurry::viscometerControl::update
     const vec3 axis = vec3::UnitZ();
     std::vector<scalar> parts(models.size(), 0);
     scalar total = 0;
+    // The part of a liquid's torque that the solids' suspension stress
+    // adds (a share of its column, not added to the total again)
+    std::vector<scalar> suspension;
+    std::vector<const particleSet*> suspensionSets;
     forAll(models, m)
     {
         vec3 F = vec3::Zero(), T = vec3::Zero();
@@ -367,6 +371,11 @@ void Foam::slurry::viscometerControl::update
                 torqueScale_/(sets[m] == solids_ ? layerDepth_ : 1);
             parts[m] = -scale*T.dot(axis);
             total += parts[m];
+        }
+        if (models[m].suspensionLoadOnWall(bobWall_, F, T))
+        {
+            suspension.push_back(-torqueScale_*T.dot(axis));
+            suspensionSets.push_back(sets[m]);
         }
     }
 
@@ -382,6 +391,10 @@ void Foam::slurry::viscometerControl::update
         {
             os  << ' ' << set->name().c_str();
         }
+        for (const particleSet* set : suspensionSets)
+        {
+            os  << ' ' << set->name().c_str() << ".suspension";
+        }
         os  << endl;
         os.precision(10);
         // The speeds recorded before a restart, in this run's directory
@@ -395,6 +408,10 @@ void Foam::slurry::viscometerControl::update
     os  << t << ' ' << stage_ + 1 << ' ' << rpm_[stage_] << ' '
         << drive_->omega(t) << ' ' << total;
     for (const scalar p : parts)
+    {
+        os  << ' ' << p;
+    }
+    for (const scalar p : suspension)
     {
         os  << ' ' << p;
     }

@@ -75,6 +75,10 @@ struct forceFields
 
     //- Torque centre of each wall
     const vec3* centres;
+
+    //- The suspension's share of each fluid particle's viscosity
+    //  (mixtureViscosity) or null
+    const double* suspensionShare;
 };
 
 

@@ -163,6 +163,12 @@ inline void Foam::slurry::sphForcePass<Kernel, Viscous>::addWallLoad
     L.forceViscous += fV;
     L.torquePressure += arm.cross(fP);
     L.torqueViscous += arm.cross(fV);
+    if (fields_.suspensionShare)
+    {
+        const vec3 fS = fields_.suspensionShare[a]*fV;
+        L.forceSuspension += fS;
+        L.torqueSuspension += arm.cross(fS);
+    }
 }
 
 

@@ -76,4 +76,25 @@ Foam::slurry::shearRateEstimate::shearRateEstimate
 {}
 
 
+void Foam::slurry::shearRateEstimate::mixWallViscosity
+(
+    const rheologyModel& carrier,
+    const double* r,
+    const double* X,
+    const std::size_t nF
+)
+{
+    const std::size_t n = wallShearRate_.size();
+    if (n == 0 || nF == 0)
+    {
+        return;
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        const std::size_t a = k % nF;
+        wallViscosity_[k] = r[a]*carrier.viscosity(X[a]*wallShearRate_[k]);
+    }
+}
+
+
 // ************************************************************************* //

@@ -136,6 +136,17 @@ public:
             scalar* mu
         );
 
+        //- The fits' wall viscosities as the mixture's (mixtureViscosity):
+        //  r_a mu(X_a gammaDot) with the coupling's relative viscosity r
+        //  and shear-rate factor X of particle a; nothing without a fit
+        void mixWallViscosity
+        (
+            const rheologyModel& carrier,
+            const double* r,
+            const double* X,
+            const std::size_t nF
+        );
+
         //- The viscosity of the fit's wall shear rate [w*nF + a], or null
         //  (no fit)
         const scalar* wallViscosity

@@ -246,6 +246,7 @@ Foam::slurry::particleModels::sph::sph
     settings_(readSettings(dict, sphDict_, context)),
     images_(settings_.sector),
     shearRate_(settings_),
+    suspension_(false),
     initialised_(false),
     time_(0),
     nEvaluations_(0)
@@ -321,9 +322,20 @@ void Foam::slurry::particleModels::sph::start()
         setHydrostaticDensity();
     }
 
-    // Viscosity of a Newtonian liquid is set once
+    // The coupling's suspension stress (its fields on the set), else the
+    // viscosity of a Newtonian liquid is set once
+    suspension_ =
+        context_.coupling.fluid == &set_ && context_.coupling.suspensionStress;
     double* mu = set_.get<double>("viscosity").begin();
-    if (rheology_->isNewtonian())
+    if (suspension_)
+    {
+        // (a restart keeps the checkpoint's viscosity)
+        if (!initialised_ && rheology_->isNewtonian())
+        {
+            mixViscosity(nullptr);
+        }
+    }
+    else if (rheology_->isNewtonian())
     {
         const double mu0 = rheology_->viscosity(0);
         std::fill(mu, mu + n, mu0);

@@ -258,6 +258,11 @@ private:
 
         shearRateEstimate shearRate_;
 
+        //- The liquid carries the solids' suspension stress (the
+        //  coupling's relativeViscosity and shearRateFactor fields; set
+        //  at start, mixtureViscosity.H)
+        bool suspension_;
+
 
     // Scratch
 
@@ -272,6 +277,11 @@ private:
         //  per force evaluation
         std::vector<double> pOverRho2_;
         std::vector<double> mOverRho_;
+
+        //- With the suspension stress: the carrier's shear rates, and
+        //  the suspension's share of each particle's viscosity
+        std::vector<double> mixtureScratch_;
+        std::vector<double> suspensionShare_;
 
 
     // State
@@ -301,6 +311,10 @@ private:
 
         //- Gravity plus the liquid's body force (per unit mass)
         vec3 gravity() const { return context_.gravity + settings_.bodyForce; }
+
+        //- With the suspension stress: the mixture's viscosity from the
+        //  carrier's at the shear rate gammaDot (null: Newtonian)
+        void mixViscosity(const scalar* gammaDot);
 
         //- Dummy positions, velocities and accelerations at time t
         void placeWalls(const scalar t);
@@ -406,6 +420,13 @@ public:
         const verletList& neighbours() const { return search_->list(); }
 
         bool loadOnWall
+        (
+            const word& wallName,
+            vec3& force,
+            vec3& torque
+        ) const override;
+
+        bool suspensionLoadOnWall
         (
             const word& wallName,
             vec3& force,

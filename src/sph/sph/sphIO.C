@@ -138,4 +138,33 @@ bool Foam::slurry::particleModels::sph::loadOnWall
 }
 
 
+bool Foam::slurry::particleModels::sph::suspensionLoadOnWall
+(
+    const word& wallName,
+    vec3& force,
+    vec3& torque
+) const
+{
+    if (!suspension_)
+    {
+        return false;
+    }
+    const PtrList<wall>& walls = dummies_.walls();
+    for (label w = 0; w < walls.size(); ++w)
+    {
+        if (walls[w].name() == wallName)
+        {
+            force = loads_[w].forceSuspension;
+            torque = loads_[w].torqueSuspension;
+            if (settings_.sector)
+            {
+                settings_.sector->wholeRingLoad(force, torque);
+            }
+            return true;
+        }
+    }
+    return false;
+}
+
+
 // ************************************************************************* //

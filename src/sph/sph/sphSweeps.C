@@ -4,8 +4,10 @@
 Description
     The particle sweeps of the SPH model, templated on the kernel and the
     dimension (dispatched once per evaluation): wall extrapolation
-    (dummyWalls), shear rate (shearRateEstimate), and the continuity and
-    momentum sums (sphForcePass, on the selected viscous term).
+    (dummyWalls), shear rate (shearRateEstimate), the mixture's viscosity
+    with the coupling's suspension stress (mixtureViscosity), and the
+    continuity and momentum sums (sphForcePass, on the selected viscous
+    term).
 
 \*---------------------------------------------------------------------------*/
 
@@ -14,8 +16,36 @@ Description
 #include "sphForcePass.H"
 #include "monaghanCleary.H"
 #include "morris.H"
+#include "mixtureViscosity.H"
+#include "particleFields.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::slurry::particleModels::sph::mixViscosity(const scalar* gammaDot)
+{
+    const std::size_t n = set_.size();
+    suspensionShare_.resize(n);
+    const mixtureFields f
+    {
+        set_.get(fields::relativeViscosity).begin(),
+        set_.get(fields::shearRateFactor).begin(),
+        set_.get(fields::carrierViscosity).begin(),
+        suspensionShare_.data()
+    };
+    mixtureViscosity
+    (
+        *rheology_, gammaDot, f, n, set_.get(fields::viscosity).begin(),
+        mixtureScratch_
+    );
+    if (gammaDot)
+    {
+        shearRate_.mixWallViscosity
+        (
+            *rheology_, f.relativeViscosity, f.shearRateFactor, n
+        );
+    }
+}
+
 
 void Foam::slurry::particleModels::sph::evaluate
 (
@@ -74,6 +104,15 @@ void Foam::slurry::particleModels::sph::sweeps
     if (!rheology_->isNewtonian())
     {
         shearRatePass(K, separation, v, rho);
+    }
+    if (suspension_)
+    {
+        mixViscosity
+        (
+            rheology_->isNewtonian()
+          ? nullptr
+          : set_.get(fields::shearRate).begin()
+        );
     }
     forcePass(K, separation, v, rho);
 }
@@ -232,7 +271,8 @@ void Foam::slurry::particleModels::sph::forcePass
         // quadraticFit, cubicFit: a dummy carries the viscosity of the
         // wall shear rate of the fit (else that of the fluid particle)
         shearRate_.wallViscosity(nWalls, nF),
-        centres.data()
+        centres.data(),
+        suspension_ ? suspensionShare_.data() : nullptr
     };
     const sphPairFields fluid
     {

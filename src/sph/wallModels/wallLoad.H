@@ -31,8 +31,15 @@ struct wallLoad
     vec3 torquePressure = vec3::Zero();
     vec3 torqueViscous = vec3::Zero();
 
+    //- The part of the viscous load that the solids' suspension stress
+    //  adds (mixtureViscosity; zero without it)
+    vec3 forceSuspension = vec3::Zero();
+    vec3 torqueSuspension = vec3::Zero();
+
     wallLoad& operator+=(const wallLoad& o)
     {
+        forceSuspension += o.forceSuspension;
+        torqueSuspension += o.torqueSuspension;
         forcePressure += o.forcePressure;
         forceViscous += o.forceViscous;
         torquePressure += o.torquePressure;

@@ -1,0 +1,207 @@
+#!/usr/bin/python3
+"""Relative viscosity of the runs of ./run against the published laws.
+
+Usage: analyse.py runsDir outputDir
+
+Reads <runsDir>/<carrier>_<phi>/postProcessing/viscometer/0/steadyTorque.dat
+(the steady bob torque per speed, with its deviation over the window) and
+torque.dat (the parts: liquid, solids' contacts, the suspension stress in
+the liquid's viscosity), and writes <outputDir>/results.md and muR.png.
+
+References (mu_r = eta_suspension / eta_liquid, non-Brownian spheres):
+  Einstein (1906/1911)           1 + 2.5 phi                 (phi <= 0.05)
+  Batchelor & Green (1972)       1 + 2.5 phi + 5.2 phi^2     (simple shear estimate, phi <= 0.25)
+  Krieger & Dougherty (1959)     (1 - phi/0.58)^(-2.5*0.58)
+  Boyer, Guazzelli & Pouliquen (2011, PRL 107 188301): mu(J)/J at
+      J = (phi_m/phi - 1)^2, mu(J) = mu1 + (mu2 - mu1)/(1 + J0/J) + J
+      + 2.5 phi_m J^0.5, mu1 0.32, mu2 0.7, J0 0.005, phi_m 0.585
+  Chateau, Ovarlez & Trung (2008): a power-law carrier (K, n) gives a
+      power law of the same n, K(phi)/K = (1-phi)^((1-n)/2) mu_r^((1+n)/2)
+      with the Newtonian mu_r(phi) (here Boyer's, and the measured one).
+"""
+import glob
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+
+def einstein(phi):
+    return 1 + 2.5 * phi
+
+
+def batchelorGreen(phi):
+    return 1 + 2.5 * phi + 5.2 * phi**2
+
+
+def kriegerDougherty(phi, phiM=0.58, intrinsic=2.5):
+    return (1 - phi / phiM) ** (-intrinsic * phiM)
+
+
+def boyer(phi, mu1=0.32, mu2=0.7, J0=0.005, phiM=0.585):
+    J = (phiM / phi - 1) ** 2
+    mu = mu1 + (mu2 - mu1) / (1 + J0 / J) + J + 2.5 * phiM * math.sqrt(J)
+    return mu / J
+
+
+def boyerHydrodynamic(phi, phiM=0.585):
+    return 1 + 2.5 * phi / (1 - phi / phiM)
+
+
+def chateau(phi, n, muR):
+    return (1 - phi) ** ((1 - n) / 2) * muR ** ((1 + n) / 2)
+
+
+def readSteady(case):
+    f = os.path.join(case, "postProcessing/viscometer/0/steadyTorque.dat")
+    if not os.path.isfile(f):
+        return None
+    rows = [list(map(float, l.split())) for l in open(f) if not l.startswith("#")]
+    return rows or None
+
+
+def readParts(case, window):
+    """Mean parts of the torque over [windowStart, tEnd] of each speed."""
+    f = os.path.join(case, "postProcessing/viscometer/0/torque.dat")
+    names, rows = None, []
+    for l in open(f):
+        if l.startswith("# Time"):
+            names = l[2:].split()
+        elif not l.startswith("#"):
+            rows.append(list(map(float, l.split())))
+    T = np.array(rows)
+    parts = []
+    for w in window:
+        sel = (T[:, 0] > w[7]) & (T[:, 0] <= w[5] * (1 + 1e-12))
+        parts.append({n: T[sel, k].mean() for k, n in enumerate(names) if k >= 4})
+    return parts
+
+
+def main():
+    runs, outDir = sys.argv[1], sys.argv[2]
+    cases = {}
+    for d in sorted(glob.glob(os.path.join(runs, "[np]_*"))):
+        carrier, phi = os.path.basename(d).split("_", 1)
+        rows = readSteady(d)
+        if rows:
+            cases[(carrier, float(phi))] = (d, rows)
+    if ("n", 0.0) not in cases:
+        print("FAIL: no liquid-alone reference run (n_0) in", runs)
+        return 1
+
+    commit = subprocess.run(
+        ["git", "-C", os.path.dirname(os.path.abspath(__file__)), "rev-parse", "--short", "HEAD"],
+        capture_output=True, text=True).stdout.strip()
+    date = subprocess.run(["date", "-u", "+%Y-%m-%d"], capture_output=True, text=True).stdout.strip()
+
+    ref = cases[("n", 0.0)][1][0]
+    T0, s0 = ref[2], ref[3]
+    lines = [
+        "# Relative viscosity of a suspension of equal spheres",
+        "",
+        "Written by `tests/validation/suspensionViscosity/analyse.py` from the runs of",
+        "`tests/validation/suspensionViscosity/run` (%s, commit %s)." % (date, commit),
+        "",
+        "Shear cell: the sector3D narrow gap (5.9 d, Ri/Ro 0.922, periodic round and along the axis),",
+        "100 um neutrally buoyant spheres at random in a Newtonian liquid of 0.01 Pa s at 48.7 rpm",
+        "(Re_p = St = 0.016); the liquid carries the suspension stress of `couplingProperties`'",
+        "default (BoyerHydrodynamic: 1 + 2.5 phi/(1 - phi/0.585)), the DEM contacts (friction 0.5) their own.",
+        "mu_r = steady torque / the liquid's alone in the same cell; +- one standard error of the windows.",
+        "Shares: of the torque, the part that the suspension stress in the liquid's viscosity gives,",
+        "and the part of the solids' contacts with the bob.",
+        "",
+        "| phi | mu_r | +- | suspension share | contact share | Einstein | Batchelor-Green | Krieger-Dougherty | Boyer 2011 | closure alone | error vs reference |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    pts = []
+    failures = 0
+    for (carrier, phi), (d, rows) in sorted(cases.items()):
+        if carrier != "n" or phi == 0:
+            continue
+        r = rows[0]
+        muR = r[2] / T0
+        err = muR * math.hypot(r[3] / r[2], s0 / T0)
+        parts = readParts(d, rows)[0]
+        tot = parts["torque"]
+        susp = parts.get("liquid.suspension", 0.0) / tot
+        cont = parts.get("solids", 0.0) / tot
+        if phi <= 0.05:
+            refName, refVal = "Einstein", einstein(phi)
+            ok = abs((muR - 1) - 2.5 * phi) <= 0.10 * 2.5 * phi
+            what = "excess %+.1f %% of 2.5 phi (10 %% allowed)" % (100 * ((muR - 1) / (2.5 * phi) - 1))
+        elif phi <= 0.25:
+            refName, refVal = "Batchelor-Green", batchelorGreen(phi)
+            ok = abs(muR / refVal - 1) <= 0.10
+            what = "%+.1f %% vs Batchelor-Green (10 %% allowed)" % (100 * (muR / refVal - 1))
+        else:
+            refName, refVal = "Boyer", boyer(phi)
+            ok = abs(muR / refVal - 1) <= 0.25
+            what = "%+.1f %% vs Boyer 2011 (25 %% allowed)" % (100 * (muR / refVal - 1))
+        failures += 0 if ok else 1
+        print("%s phi %.3f: mu_r %.4f +- %.4f, %s" % ("PASS" if ok else "FAIL", phi, muR, err, what))
+        lines.append(
+            "| %.3f | %.4f | %.4f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s |"
+            % (phi, muR, err, susp, cont, einstein(phi), batchelorGreen(phi), kriegerDougherty(phi),
+               boyer(phi), boyerHydrodynamic(phi), "PASS" if ok else "FAIL", what))
+        pts.append((phi, muR, err))
+
+    # Power-law carrier: exponent and consistency ratio
+    pl = {phi: rows for (c, phi), (d, rows) in cases.items() if c == "p" and len(rows) >= 2}
+    if 0.0 in pl:
+        r0 = pl[0.0]
+        n0 = math.log(r0[1][2] / r0[0][2]) / math.log(r0[1][1] / r0[0][1])
+        lines += [
+            "",
+            "## Power-law carrier (K 0.05 Pa s^n, n 0.5; 24.35 and 97.4 rpm)",
+            "",
+            "The suspension's n from the two torques, its K over the carrier's from the torque ratio at",
+            "each speed, against Chateau, Ovarlez & Trung (2008) with Boyer's mu_r and with the measured",
+            "Newtonian mu_r of the table above (interpolated).",
+            "",
+            "| phi | n | n of the carrier run | K(phi)/K at 24.35 | at 97.4 | Chateau (Boyer mu_r) | Chateau (measured mu_r) |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for phi in sorted(pl):
+            if phi == 0:
+                continue
+            r = pl[phi]
+            n = math.log(r[1][2] / r[0][2]) / math.log(r[1][1] / r[0][1])
+            k1, k2 = r[0][2] / r0[0][2], r[1][2] / r0[1][2]
+            meas = np.interp(phi, [0] + [p[0] for p in pts], [1] + [p[1] for p in pts]) if pts else float("nan")
+            lines.append("| %.2f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |"
+                         % (phi, n, n0, k1, k2, chateau(phi, 0.5, boyer(phi)), chateau(phi, 0.5, meas)))
+            print("power law phi %.2f: n %.4f (carrier run %.4f), K ratio %.4f / %.4f" % (phi, n, n0, k1, k2))
+
+    open(os.path.join(outDir, "results.md"), "w").write("\n".join(lines) + "\n")
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        p = np.linspace(0.001, 0.56, 300)
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        ax.plot(p, einstein(p), "k:", label="Einstein")
+        ax.plot(p[p < 0.3], batchelorGreen(p[p < 0.3]), "k--", label="Batchelor & Green")
+        ax.plot(p, kriegerDougherty(p), "b-", label="Krieger & Dougherty (0.58)")
+        ax.plot(p, [boyer(x) for x in p], "r-", label="Boyer et al. 2011")
+        ax.plot(p, boyerHydrodynamic(p), "r:", label="closure (Boyer, hydrodynamic)")
+        if pts:
+            a = np.array(pts)
+            ax.errorbar(a[:, 0], a[:, 1], yerr=a[:, 2], fmt="o", color="g", label="slurryFoam")
+        ax.set_yscale("log")
+        ax.set_xlabel("solids volume fraction phi")
+        ax.set_ylabel("relative viscosity mu_r")
+        ax.set_ylim(0.9, 100)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(outDir, "muR.png"), dpi=120)
+    except ImportError:
+        print("SKIP: no matplotlib, muR.png not written")
+    print("results:", os.path.join(outDir, "results.md"))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
