@@ -47,6 +47,7 @@ Usage
 #include "wall.H"
 #include "rheologyModel.H"
 #include "dragModel.H"
+#include "relativeViscosityModel.H"
 #include "functionObject.H"
 
 using namespace Foam;
@@ -93,6 +94,8 @@ int main(int argc, char *argv[])
                 << flatOutput(slurry::rheologyModel::dictionaryConstructorTablePtr_->sortedToc()) << nl
                 << "dragModel (constant/couplingProperties): "
                 << flatOutput(slurry::dragModel::dictionaryConstructorTablePtr_->sortedToc()) << nl
+                << "relativeViscosity (suspensionStress in constant/couplingProperties): none "
+                << flatOutput(slurry::relativeViscosityModel::dictionaryConstructorTablePtr_->sortedToc()) << nl
                 << "functionObject (functions in system/controlDict): "
                 << flatOutput(functionObject::dictionaryConstructorTablePtr_->sortedToc()) << nl
                 << "kernel (constant/sphProperties): wendlandC2 wendlandC4 cubicSpline" << nl

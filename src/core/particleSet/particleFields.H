@@ -61,6 +61,7 @@ inline constexpr fieldKey<vec3> couplingForce{"couplingForce"};    // [N]
 inline constexpr fieldKey<double> relativeViscosity{"relativeViscosity"}; // [-]
 inline constexpr fieldKey<double> shearRateFactor{"shearRateFactor"};     // [-]
 inline constexpr fieldKey<double> carrierViscosity{"carrierViscosity"};   // [Pa s]
+inline constexpr fieldKey<double> kernelFill{"couplingKernelFill"};       // [-]
 
 // The coupling: on the solids
 inline constexpr fieldKey<vec3> fluidVelocity{"fluidVelocity"};    // [m/s]

@@ -17,6 +17,8 @@ Description
         and V_i is the particle's volume per unit depth [m^2], e.g.
         pi d^2/4 for discs, or (pi d^3/6)/L_z for spheres in a slab of
         depth L_z: the caller's choice);
+      - the kernel's fill at the fluid particles, sum_b V_b W(r_ab, h_c),
+        less than 1 where the support reaches past a wall;
       - normalised weights, the same for interpolating fluid quantities to
         a DEM particle (Shepard) and for spreading its reaction back,
         \f[
@@ -125,6 +127,39 @@ inline std::size_t fluidFractionSweep
     }
 
     return nBounded;
+}
+
+
+//- The kernel's fill at the fluid particles, S[a] = sum_b V_b W(r_ab, h_c)
+//  over the fluid particles b within the support (a itself included),
+//  V_b = m_b/rho_b the volume a fluid particle stands for (liquid and
+//  solids): 1 in the bulk, about 1/2 at a plane wall, whose far side holds
+//  no liquid and no solids.  The solids' fraction of the occupied part of
+//  the support is then (1 - eps_a)/S_a.
+template<class Kernel, class ForFluidNeighbours>
+inline void kernelFillSweep
+(
+    const Kernel& W,
+    const std::size_t nFluid,
+    const double* Vfluid,
+    const ForFluidNeighbours& forFluid,
+    double* S
+)
+{
+    #pragma omp parallel for schedule(static) if (nFluid > neighbourThreshold)
+    for (std::size_t a = 0; a < nFluid; ++a)
+    {
+        double sum = 0;
+        forFluid
+        (
+            a,
+            [&](const std::size_t b, const double r)
+            {
+                sum += Vfluid[b]*W.W(r);
+            }
+        );
+        S[a] = sum;
+    }
 }
 
 

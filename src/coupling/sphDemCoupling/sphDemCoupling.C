@@ -127,12 +127,7 @@ void Foam::slurry::sphDemCoupling::fluidFraction()
     );
     if (suspensionStress())
     {
-        suspension_.factors
-        (
-            fluid_.get(fields::fluidFraction).begin(), fluid_.size(),
-            fluid_.get(fields::relativeViscosity).begin(),
-            fluid_.get(fields::shearRateFactor).begin()
-        );
+        suspensionFactors();
     }
 }
 
@@ -170,6 +165,7 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     solids_(findSet(sets, dict_, "solids")),
     drag_(dragModel::New(dict_)),
     suspension_(dict_.subOrEmptyDict("suspensionStress")),
+    runTime_(runTime),
     sector_(sector),
     fluidImages_(sector.get()),
     solidImages_(sector.get()),
@@ -270,6 +266,7 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
         fluid_.add(fields::relativeViscosity, output, 1.0);
         fluid_.add(fields::shearRateFactor, noFlags, 1.0);
         fluid_.add(fields::carrierViscosity, outputAndRestart, 0.0);
+        fluid_.add(fields::kernelFill, restart, 0.0);
     }
 }
 

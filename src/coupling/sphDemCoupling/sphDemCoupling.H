@@ -89,6 +89,7 @@ Usage
 
 SourceFiles
     sphDemCoupling.C
+    sphDemCouplingSuspension.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -140,8 +141,12 @@ private:
         autoPtr<rheologyModel> slipRheology_;
         std::unique_ptr<couplingKernel> kernel_;
 
-        //- The solids' suspension stress, carried by the liquid (twoWay)
+        //- The solids' suspension stress, carried by the liquid (twoWay),
+        //  and the solids fraction it sees at the fluid particles
         suspensionViscosity suspension_;
+        std::vector<double> phi_;
+        std::vector<double> fluidVolumeAll_;
+        const Time& runTime_;
 
         std::unique_ptr<cellLinkedList> fluidCells_;
         std::unique_ptr<cellLinkedList> solidCells_;
@@ -187,6 +192,13 @@ private:
         //- eps at the fluid particles (twoWay), and from it the factors
         //  of the suspension stress
         void fluidFraction();
+
+        //- The factors of the suspension stress at the fluid particles
+        //  from eps and the kernel's fill (sphDemCouplingSuspension.C)
+        void suspensionFactors();
+
+        //- The kernel's fill at the fluid particles
+        void kernelFill();
 
 
 public:

@@ -18,12 +18,17 @@ Foam::slurry::suspensionViscosity::suspensionViscosity
     law_(),
     amplified_(true),
     maxRatio_(100),
-    phiCap_(1)
+    phiCap_(1),
+    wallCorrection_(true),
+    wallCorrectionInterval_(10)
 {
     input::checkEntries
     (
         dict,
-        {"relativeViscosity", "carrierShearRate", "maxRelativeViscosity"},
+        {
+            "relativeViscosity", "carrierShearRate", "maxRelativeViscosity",
+            "wallCorrection", "wallCorrectionInterval"
+        },
         true
     );
     const word law
@@ -55,6 +60,16 @@ Foam::slurry::suspensionViscosity::suspensionViscosity
             (
                 dict, "carrierShearRate", {"amplified", "bulk"}
             ) == "amplified";
+    }
+    wallCorrection_ =
+        dict.getOrDefault<bool>("wallCorrection", true, keyType::LITERAL);
+    if (dict.found("wallCorrectionInterval", keyType::LITERAL))
+    {
+        wallCorrectionInterval_ = input::readLabelAtLeast
+        (
+            dict, "wallCorrectionInterval", 1,
+            "steps between evaluations of the kernel's fill"
+        );
     }
     maxRatio_ =
         input::readInRangeOrDefault
@@ -110,7 +125,7 @@ double Foam::slurry::suspensionViscosity::shearRateFactor
 
 void Foam::slurry::suspensionViscosity::factors
 (
-    const double* eps,
+    const double* phi,
     const std::size_t n,
     double* r,
     double* X
@@ -119,9 +134,8 @@ void Foam::slurry::suspensionViscosity::factors
     #pragma omp parallel for schedule(static) if (n > 4096)
     for (std::size_t a = 0; a < n; ++a)
     {
-        const double phi = 1 - eps[a];
-        r[a] = ratio(phi);
-        X[a] = shearRateFactor(phi);
+        r[a] = ratio(phi[a]);
+        X[a] = shearRateFactor(phi[a]);
     }
 }
 
@@ -139,7 +153,17 @@ void Foam::slurry::suspensionViscosity::writeInfo(Ostream& os) const
         << (amplified_ ? "amplified shear rate sqrt(mu_r/(1 - phi)) x"
                        : "bulk shear rate")
         << " (Chateau, Ovarlez & Trung 2008), mu_r capped at " << maxRatio_
-        << " (phi " << phiCap_ << ")" << nl;
+        << " (phi " << phiCap_ << ")" << nl
+        << "    phi: ";
+    if (wallCorrection_)
+    {
+        os  << "(1 - eps)/(the kernel's fill), the fill every "
+            << wallCorrectionInterval_ << " steps" << nl;
+    }
+    else
+    {
+        os  << "1 - eps" << nl;
+    }
 }
 
 

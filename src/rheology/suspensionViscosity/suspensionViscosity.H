@@ -29,6 +29,12 @@ Description
     divergence phiMax): locally the coupling kernel's phi can pass the
     jamming fraction, where the contacts of the solids carry the stress.
 
+    phi is the solids' share of the occupied part of the coupling kernel's
+    support (wallCorrection, default): (1 - eps_a)/S_a with S_a the kernel's
+    fill by the fluid particles' volumes, which is 1 in the bulk and falls
+    to about 1/2 at a wall, where 1 - eps_a alone would halve phi over a
+    support's width; S is refreshed every wallCorrectionInterval steps.
+
     The default law is BoyerHydrodynamic: the hydrodynamic part of the
     stress, the contact part being the DEM contacts' own.
 
@@ -42,6 +48,8 @@ Usage
             BoyerHydrodynamicCoeffs { phiMax 0.585; } // optional
             carrierShearRate     amplified;          // optional: bulk
             maxRelativeViscosity 100;                // optional
+            wallCorrection       yes;                // optional
+            wallCorrectionInterval 10;               // optional [steps]
         }
     \endverbatim
 
@@ -50,6 +58,8 @@ Usage
         relativeViscosity    | law, or none                 | no | BoyerHydrodynamic
         carrierShearRate     | amplified (Chateau et al.) or bulk | no | amplified
         maxRelativeViscosity | cap of mu_r, > 1             | no       | 100
+        wallCorrection       | phi over the kernel's fill   | no       | yes
+        wallCorrectionInterval | steps between fills, >= 1  | no       | 10
     \endtable
 
 SourceFiles
@@ -88,6 +98,9 @@ class suspensionViscosity
         //- The largest phi at which the law is evaluated
         double phiCap_;
 
+        bool wallCorrection_;
+        label wallCorrectionInterval_;
+
 
 public:
 
@@ -105,16 +118,28 @@ public:
             return law_.valid();
         }
 
+        //- phi over the kernel's fill (else 1 - eps alone)
+        bool wallCorrection() const
+        {
+            return wallCorrection_;
+        }
+
+        //- Steps between two evaluations of the kernel's fill
+        label wallCorrectionInterval() const
+        {
+            return wallCorrectionInterval_;
+        }
+
         //- mu_r at the volume fraction phi, capped
         double ratio(const double phi) const;
 
         //- X: the carrier's shear rate over the bulk one at phi
         double shearRateFactor(const double phi) const;
 
-        //- mu_r and X of n points from the fluid fractions eps
+        //- mu_r and X of n points from their solids fractions phi
         void factors
         (
-            const double* eps,
+            const double* phi,
             const std::size_t n,
             double* ratio,
             double* shearRateFactor

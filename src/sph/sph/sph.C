@@ -369,6 +369,9 @@ Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
     // (a coupling's reaction of the last step accelerates the liquid too)
     const vec3* fc = optionalField<vec3>("couplingForce");
     const double* m = set_.get<double>("mass").begin();
+    // (coupled: the viscous term divides by the superficial density
+    // eps rho, so the liquid diffuses momentum at mu/(eps rho))
+    const double* eps = optionalField<double>("fluidFraction");
     double v2 = 0, a2 = 0, muMax = 0;
 
     #pragma omp parallel for reduction(max:v2, a2, muMax) schedule(static) if(n >= parallelThreshold)
@@ -377,7 +380,7 @@ Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
         v2 = std::max(v2, v[i].squaredNorm());
         const vec3 ai = fc ? vec3(a[i] + fc[i]/m[i]) : a[i];
         a2 = std::max(a2, ai.squaredNorm());
-        muMax = std::max(muMax, mu[i]);
+        muMax = std::max(muMax, eps ? mu[i]/eps[i] : mu[i]);
     }
     v2 = std::max(v2, dummies_.maxSpeedSqr());
 

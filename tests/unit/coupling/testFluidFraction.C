@@ -334,4 +334,76 @@ TEST(fluidFraction, kernelDispatch)
 }
 
 
+// The kernel's fill by the fluid particles' volumes: 1 in the bulk, about
+// 1/2 at a plane wall with liquid and solids on one side only, and the solids
+// fraction over the fill, (1 - eps)/S, the same at the wall as in the bulk
+// where (1 - eps) alone halves it
+TEST(fluidFraction, kernelFillCorrectsTheWall)
+{
+    const double s = 1.0, phi = 0.3;
+    const couplingKernel k(kernels::kernelType::wendlandC2, 3, 2.0, 0.01);
+    k.withKernel
+    (
+        [&](const auto& W)
+        {
+            const double L = W.support() + 3*s;
+            // Fluid and solids on lattices in the half-space y >= 0 (the
+            // solids' lattice shifted by half a spacing along the wall)
+            std::vector<vec3> xf, xs;
+            for (const vec3& p : lattice(3, s, L))
+            {
+                if (p.y() >= 0)
+                {
+                    xf.push_back(p);
+                    xs.push_back(p + vec3(0.5, 0, 0.5)*s);
+                }
+            }
+            const std::vector<double> Vf(xf.size(), s*s*s);
+            const std::vector<double> Vs(xs.size(), phi*s*s*s);
+            std::vector<double> S(xf.size()), eps(xf.size());
+            kernelFillSweep
+            (
+                W, xf.size(), Vf.data(), bruteForce{xf, xf, W.support()},
+                S.data()
+            );
+            fluidFractionSweep
+            (
+                W, 0.01, xf.size(), Vs.data(),
+                bruteForce{xf, xs, W.support()}, eps.data()
+            );
+            // The probes: the fluid point at the origin (on the wall) and
+            // one a support away from it (the bulk)
+            std::size_t wall = 0, bulk = 0;
+            for (std::size_t a = 0; a < xf.size(); ++a)
+            {
+                if ((xf[a] - vec3::Zero()).norm() < 1e-9)
+                {
+                    wall = a;
+                }
+                if ((xf[a] - vec3(0, W.support() + s, 0)).norm() < 1e-9)
+                {
+                    bulk = a;
+                }
+            }
+            std::printf
+            (
+                "  fill: bulk %.4f, wall %.4f; phi bulk %.4f, wall"
+                " (1 - eps) %.4f, (1 - eps)/S %.4f\n",
+                S[bulk], S[wall], 1 - eps[bulk], 1 - eps[wall],
+                (1 - eps[wall])/S[wall]
+            );
+            EXPECT_NEAR(S[bulk], 1, 1e-2);
+            // (the first layer is half a spacing from the wall, y = -s/2:
+            // a little more than half the support is filled)
+            EXPECT_GT(S[wall], 0.5);
+            EXPECT_LT(S[wall], 0.8);
+            EXPECT_NEAR(1 - eps[bulk], phi, 0.01*phi);
+            EXPECT_LT(1 - eps[wall], 0.7*phi);
+            EXPECT_NEAR((1 - eps[wall])/S[wall], phi, 0.1*phi);
+            return 0;
+        }
+    );
+}
+
+
 // ************************************************************************* //

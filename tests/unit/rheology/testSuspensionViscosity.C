@@ -71,10 +71,10 @@ TEST(relativeViscosity, boyerHydrodynamicIsTheHydrodynamicPartOfTheirLaw)
         double contact, hydro;
         boyer(phi, contact, hydro);
         EXPECT_NEAR((*m)(phi), hydro, 1e-12*hydro) << "phi " << phi;
-        // Their total (contact + hydrodynamic) is the one the issue
-        // quotes: about 1.49 at 0.133, 2.6 at 0.26, 7.4 at 0.40
-        (void)contact;
+        EXPECT_GT(contact, 0);
     }
+    // Their total (contact + hydrodynamic): about 1.49 at 0.133 and 7.4
+    // at 0.40
     double c, h;
     boyer(0.133, c, h);
     EXPECT_NEAR(c + h, 1.49, 0.01);
@@ -202,14 +202,16 @@ TEST(suspensionViscosity, unknownEntryIsRefused)
 TEST(suspensionViscosity, factorsOfFluidFractions)
 {
     const suspensionViscosity s(dictionaryFromString(""));
-    const double eps[3] = {1, 0.9, 0.6};
+    const double phi[3] = {0, 0.1, 0.4};
     double r[3], X[3];
-    s.factors(eps, 3, r, X);
+    s.factors(phi, 3, r, X);
     for (int a = 0; a < 3; ++a)
     {
-        EXPECT_DOUBLE_EQ(r[a], s.ratio(1 - eps[a]));
-        EXPECT_DOUBLE_EQ(X[a], s.shearRateFactor(1 - eps[a]));
+        EXPECT_DOUBLE_EQ(r[a], s.ratio(phi[a]));
+        EXPECT_DOUBLE_EQ(X[a], s.shearRateFactor(phi[a]));
     }
+    EXPECT_TRUE(s.wallCorrection());
+    EXPECT_EQ(s.wallCorrectionInterval(), 10);
 }
 
 

@@ -105,8 +105,8 @@ def main():
         "`tests/validation/suspensionViscosity/run` (%s, commit %s)." % (date, commit),
         "",
         "Shear cell: the sector3D narrow gap (5.9 d, Ri/Ro 0.922, periodic round and along the axis),",
-        "100 um neutrally buoyant spheres at random in a Newtonian liquid of 0.01 Pa s at 48.7 rpm",
-        "(Re_p = St = 0.016); the liquid carries the suspension stress of `couplingProperties`'",
+        "100 um neutrally buoyant spheres at random in a Newtonian liquid of 0.004 Pa s at 48.7 rpm",
+        "(Re_p = St = 0.04); the liquid carries the suspension stress of `couplingProperties`'",
         "default (BoyerHydrodynamic: 1 + 2.5 phi/(1 - phi/0.585)), the DEM contacts (friction 0.5) their own.",
         "mu_r = steady torque / the liquid's alone in the same cell; +- one standard error of the windows.",
         "Shares: of the torque, the part that the suspension stress in the liquid's viscosity gives,",
@@ -154,7 +154,7 @@ def main():
         n0 = math.log(r0[1][2] / r0[0][2]) / math.log(r0[1][1] / r0[0][1])
         lines += [
             "",
-            "## Power-law carrier (K 0.05 Pa s^n, n 0.5; 24.35 and 97.4 rpm)",
+            "## Power-law carrier (K 0.02 Pa s^n, n 0.5; 24.35 and 97.4 rpm)",
             "",
             "The suspension's n from the two torques, its K over the carrier's from the torque ratio at",
             "each speed, against Chateau, Ovarlez & Trung (2008) with Boyer's mu_r and with the measured",
