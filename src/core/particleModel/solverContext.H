@@ -35,14 +35,20 @@ namespace slurry
 class sectorPeriodicity;
 
 //- The sets a coupling joins (null: none), in 2D the thickness of the
-//  layer the solids stand for (1 in 3D), and whether the coupling gives
-//  the liquid the solids' suspension stress (the fields
-//  fields::relativeViscosity and fields::shearRateFactor on the fluid)
+//  layer the solids stand for (1 in 3D), whether the liquid sees the
+//  solids (twoWay: the fields fields::fluidFraction and
+//  fields::couplingForce on the fluid, fields::fluidDensity on the
+//  solids), and whether the coupling gives the liquid the solids'
+//  suspension stress (fields::relativeViscosity and
+//  fields::shearRateFactor on the fluid).  The solids of any coupling
+//  carry fields::fluidForce, dragCoefficient, fluidVelocity, dragForce
+//  and fluidForceLast.
 struct couplingRoles
 {
     const particleSet* fluid = nullptr;
     const particleSet* solids = nullptr;
     scalar depth = 1;
+    bool twoWay = false;
     bool suspensionStress = false;
 
     bool coupled(const particleSet& set) const

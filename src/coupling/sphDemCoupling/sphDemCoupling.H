@@ -228,6 +228,12 @@ public:
         //  (3D: 1, the solids are what they are)
         double depth() const { return depth_; }
 
+        //- True if the liquid sees the solids (fluid fraction, reaction)
+        bool twoWay() const
+        {
+            return mode_ == mode::twoWay;
+        }
+
         //- True if the liquid carries the solids' suspension stress (the
         //  fields relativeViscosity and shearRateFactor on the fluid)
         bool suspensionStress() const

@@ -112,6 +112,7 @@ void Foam::slurry::sphDemSolver::readCoupling()
         context_.coupling.fluid = &coupling_->fluid();
         context_.coupling.solids = &coupling_->solids();
         context_.coupling.depth = coupling_->depth();
+        context_.coupling.twoWay = coupling_->twoWay();
         context_.coupling.suspensionStress = coupling_->suspensionStress();
     }
     for (label s = 0; s < nSets(); ++s)

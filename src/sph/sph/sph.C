@@ -162,7 +162,7 @@ void Foam::slurry::particleModels::sph::writeLoads(const scalar t)
 void Foam::slurry::particleModels::sph::wrapIntoSector()
 {
     const sectorPeriodicity& sector = *settings_.sector;
-    if (set_.found("fluidFraction") && settings_.sector != context_.sector)
+    if (twoWayLiquid() && settings_.sector != context_.sector)
     {
         FatalIOErrorInFunction(sphDict_)
             << "Entry 'rotationalPeriodicity' in " << sphDict_.name()
@@ -221,7 +221,7 @@ void Foam::slurry::particleModels::sph::setHydrostaticDensity()
     const taitEquation& eos = settings_.eos;
     const vec3* x = set_.position();
     double* rho = set_.get<double>("density").begin();
-    const double* eps = optionalField<double>("fluidFraction");
+    const double* eps = fluidFraction();
     const vec3 g = gravity();
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -367,11 +367,11 @@ Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
     const vec3* a = set_.get<vec3>("acceleration").begin();
     const double* mu = set_.get<double>("viscosity").begin();
     // (a coupling's reaction of the last step accelerates the liquid too)
-    const vec3* fc = optionalField<vec3>("couplingForce");
+    const vec3* fc = couplingForce();
     const double* m = set_.get<double>("mass").begin();
     // (coupled: the viscous term divides by the superficial density
     // eps rho, so the liquid diffuses momentum at mu/(eps rho))
-    const double* eps = optionalField<double>("fluidFraction");
+    const double* eps = fluidFraction();
     double v2 = 0, a2 = 0, muMax = 0;
 
     #pragma omp parallel for reduction(max:v2, a2, muMax) schedule(static) if(n >= parallelThreshold)
@@ -428,7 +428,7 @@ void Foam::slurry::particleModels::sph::evolve
 
     // The particles' reaction of a coupling, held over the step and given
     // half in each kick, so the liquid gets exactly the step's impulse
-    const vec3* fc = optionalField<vec3>("couplingForce");
+    const vec3* fc = couplingForce();
     const double* m = set_.get<double>("mass").begin();
 
     // Kick (half step) and drift; predicted end-of-step velocity and

@@ -206,6 +206,7 @@ See also
 #include "shearRateEstimate.H"
 #include "minimumImage.H"
 #include "rheologyModel.H"
+#include "particleFields.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
 
@@ -307,6 +308,25 @@ private:
         Type* optionalField(const word& name) const
         {
             return set_.found(name) ? set_.get<Type>(name).begin() : nullptr;
+        }
+
+        //- True if the set is the liquid of a two-way coupling (the
+        //  solver context's coupling roles)
+        bool twoWayLiquid() const
+        {
+            return context_.coupling.fluid == &set_ && context_.coupling.twoWay;
+        }
+
+        //- The coupling's fluid fraction and the solids' reaction on the
+        //  liquid (null: not the liquid of a two-way coupling)
+        const double* fluidFraction() const
+        {
+            return twoWayLiquid() ? set_.get(fields::fluidFraction).begin() : nullptr;
+        }
+
+        const vec3* couplingForce() const
+        {
+            return twoWayLiquid() ? set_.get(fields::couplingForce).begin() : nullptr;
         }
 
         //- Gravity plus the liquid's body force (per unit mass)

@@ -22,7 +22,7 @@ std::string Foam::slurry::particleModels::sph::densityCheck() const
     const std::size_t n = set_.size();
     const vec3* x = set_.position();
     const double* rho = set_.get<double>("density").begin();
-    const double* eps = optionalField<double>("fluidFraction");
+    const double* eps = fluidFraction();
     const scalar rho0 = settings_.eos.rho0;
     const double lo = rho0*(1 - settings_.maxDensityVariation);
     const double hi = rho0*(1 + settings_.maxDensityVariation);

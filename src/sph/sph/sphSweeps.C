@@ -129,7 +129,7 @@ void Foam::slurry::particleModels::sph::wallPass
 {
     const std::size_t nF = set_.size();
     double* P = set_.get<double>("pressure").begin();
-    const double* eps = optionalField<double>("fluidFraction");
+    const double* eps = fluidFraction();
     liquidPressure(settings_.eos, rho, eps, nF, P);
 
     const fluidSample fluid
@@ -241,7 +241,7 @@ void Foam::slurry::particleModels::sph::forcePass
     // takes the volume form (p_a + p_b)/(rho_a rho_b), whose sum vanishes
     // for a uniform pressure whatever eps (the form p/rho^2 would push the
     // liquid along grad eps by p grad(eps rho)/(eps rho)^2)
-    const bool volumeForm = set_.found("fluidFraction");
+    const bool volumeForm = twoWayLiquid();
     const forceConstants c
     {
         gravity(),
@@ -267,7 +267,7 @@ void Foam::slurry::particleModels::sph::forcePass
         mu,
         pOverRho2_.data(),
         mOverRho_.data(),
-        volumeForm ? set_.get<double>("fluidFraction").begin() : nullptr,
+        fluidFraction(),
         // quadraticFit, cubicFit: a dummy carries the viscosity of the
         // wall shear rate of the fit (else that of the fluid particle)
         shearRate_.wallViscosity(nWalls, nF),

@@ -62,6 +62,35 @@ def readSteady(case):
     return rows or None
 
 
+def schedule(case):
+    """rampTime and the shortest window of the case's viscometerProperties"""
+    import re
+    t = open(os.path.join(case, "constant/viscometerProperties")).read()
+    ramp = re.search(r"^rampTime\s+([0-9.e+-]+);", t, re.M)
+    win = re.search(r"^\s+window\s+([0-9.e+-]+);", t, re.M)
+    return (float(ramp.group(1)) if ramp else float("nan"),
+            float(win.group(1)) if win else float("nan"))
+
+
+def batchError(case, w, nBatches=8):
+    """Standard error of the window's mean torque from nBatches batch
+    means (the steps' torques are correlated: their deviation over the
+    window overstates the error of the mean)"""
+    f = os.path.join(case, "postProcessing/viscometer/0/torque.dat")
+    T = np.array([list(map(float, l.split())) for l in open(f) if not l.startswith("#")])
+    sel = (T[:, 0] > w[7]) & (T[:, 0] <= w[5] * (1 + 1e-12))
+    t, M = T[sel, 0], T[sel, 4]
+    dt = np.diff(np.concatenate([[w[7]], t]))
+    edges = np.linspace(w[7], w[5], nBatches + 1)
+    means = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        k = (t > a) & (t <= b * (1 + 1e-12))
+        if k.any():
+            means.append(np.sum(M[k] * dt[k]) / np.sum(dt[k]))
+    means = np.array(means)
+    return means.std(ddof=1) / math.sqrt(len(means)) if len(means) > 1 else float("nan")
+
+
 def readParts(case, window):
     """Mean parts of the torque over [windowStart, tEnd] of each speed."""
     f = os.path.join(case, "postProcessing/viscometer/0/torque.dat")
@@ -96,8 +125,9 @@ def main():
         capture_output=True, text=True).stdout.strip()
     date = subprocess.run(["date", "-u", "+%Y-%m-%d"], capture_output=True, text=True).stdout.strip()
 
-    ref = cases[("n", 0.0)][1][0]
-    T0, s0 = ref[2], ref[3]
+    refCase, refRows = cases[("n", 0.0)]
+    ref = refRows[0]
+    T0, s0 = ref[2], batchError(refCase, ref)
     lines = [
         "# Relative viscosity of a suspension of equal spheres",
         "",
@@ -108,12 +138,12 @@ def main():
         "100 um neutrally buoyant spheres at random in a Newtonian liquid of 0.004 Pa s at 48.7 rpm",
         "(Re_p = St = 0.04); the liquid carries the suspension stress of `couplingProperties`'",
         "default (BoyerHydrodynamic: 1 + 2.5 phi/(1 - phi/0.585)), the DEM contacts (friction 0.5) their own.",
-        "mu_r = steady torque / the liquid's alone in the same cell; +- one standard error of the windows.",
+        "mu_r = steady torque / the liquid's alone in the same cell; +- one standard error (batch means, 8 batches of each window).",
         "Shares: of the torque, the part that the suspension stress in the liquid's viscosity gives,",
         "and the part of the solids' contacts with the bob.",
         "",
-        "| phi | mu_r | +- | suspension share | contact share | Einstein | Batchelor-Green | Krieger-Dougherty | Boyer 2011 | closure alone | error vs reference |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| phi | mu_r | +- | suspension share | contact share | Einstein | Batchelor-Green | Krieger-Dougherty | Boyer 2011 | closure alone | error vs reference | ramp, window, measured [s] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     pts = []
     failures = 0
@@ -122,7 +152,7 @@ def main():
             continue
         r = rows[0]
         muR = r[2] / T0
-        err = muR * math.hypot(r[3] / r[2], s0 / T0)
+        err = muR * math.hypot(batchError(d, r) / r[2], s0 / T0)
         parts = readParts(d, rows)[0]
         tot = parts["torque"]
         susp = parts.get("liquid.suspension", 0.0) / tot
@@ -130,7 +160,8 @@ def main():
         if phi <= 0.05:
             refName, refVal = "Einstein", einstein(phi)
             ok = abs((muR - 1) - 2.5 * phi) <= 0.10 * 2.5 * phi
-            what = "excess %+.1f %% of 2.5 phi (10 %% allowed)" % (100 * ((muR - 1) / (2.5 * phi) - 1))
+            what = "excess %+.1f %% (+- %.1f %%) of 2.5 phi (10 %% allowed)" % (
+                100 * ((muR - 1) / (2.5 * phi) - 1), 100 * err / (2.5 * phi))
         elif phi <= 0.25:
             refName, refVal = "Batchelor-Green", batchelorGreen(phi)
             ok = abs(muR / refVal - 1) <= 0.10
@@ -141,10 +172,11 @@ def main():
             what = "%+.1f %% vs Boyer 2011 (25 %% allowed)" % (100 * (muR / refVal - 1))
         failures += 0 if ok else 1
         print("%s phi %.3f: mu_r %.4f +- %.4f, %s" % ("PASS" if ok else "FAIL", phi, muR, err, what))
+        ramp, win = schedule(d)
         lines.append(
-            "| %.3f | %.4f | %.4f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s |"
+            "| %.3f | %.4f | %.4f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s | %g, %g, %.3g-%.3g |"
             % (phi, muR, err, susp, cont, einstein(phi), batchelorGreen(phi), kriegerDougherty(phi),
-               boyer(phi), boyerHydrodynamic(phi), "PASS" if ok else "FAIL", what))
+               boyer(phi), boyerHydrodynamic(phi), "PASS" if ok else "FAIL", what, ramp, win, r[7], r[5]))
         pts.append((phi, muR, err))
 
     # Power-law carrier: exponent and consistency ratio

@@ -150,10 +150,7 @@ void Foam::slurry::particleModels::dem::start()
 
     // A coupling's fields on the set: the coupling keeps particle indices
     // over the DEM step, so only the solver sorts the set (between steps)
-    const bool coupled =
-        set_.found("fluidForce") || set_.found("dragCoefficient")
-     || set_.found("fluidVelocity") || set_.found("dragForce");
-    reorderSelf_ = (settings_.reorderInterval > 0 && !coupled);
+    reorderSelf_ = (settings_.reorderInterval > 0 && !coupled());
 
     // Histories of the checkpoint (restart) or none (fresh start)
     rebuild(true);
@@ -205,9 +202,9 @@ void Foam::slurry::particleModels::dem::evolve
     const label n = subStepsFor(dt);
     lastSubSteps_ = n;
     dragWeight_ = 0.5/n;
-    if (set_.found("dragForce"))
+    if (coupled())
     {
-        auto& meanDrag = set_.get<vec3>("dragForce");
+        auto& meanDrag = set_.get(fields::dragForce);
         std::fill(meanDrag.begin(), meanDrag.begin() + set_.size(), vec3::Zero());
     }
     stepLoad_.assign(walls_.size(), wallLoad());

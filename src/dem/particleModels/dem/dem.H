@@ -138,6 +138,7 @@ SourceFiles
 #define slurry_particleModels_dem_H
 
 #include "particleModel.H"
+#include "particleFields.H"
 #include "materialTable.H"
 #include "demSettings.H"
 #include "periodicImage.H"
@@ -308,8 +309,7 @@ private:
         double dragWeight_;
         label lastSubSteps_;
 
-        //- DEM steps since the run's first step (kept in checkpoints: the
-        //  reordering steps are counted from it)
+        //- DEM steps of the run (checkpointed: reorderings count from it)
         std::uint64_t nDemSteps_;
         std::unique_ptr<OFstream> loadFile_;
         std::unique_ptr<OFstream> contactFile_;
@@ -325,10 +325,9 @@ private:
             //- The fields of the set
             void addFields();
 
-            //- Check and complete the per-particle fields at the start
+            //- Check and complete the per-particle fields at the start:
+            //  radii, their defaults and materials of the particles
             void initialiseParticles();
-
-            //- Radii, their defaults and materials of the particles
             void checkParticles();
 
             //- Skin and search cells from the radii
@@ -398,15 +397,13 @@ private:
 
             void makeCells();
 
-            //- Masses and inverse masses and inertias (and the images'
-            //  masses)
+            //- Masses, inverse masses and inertias (images' masses too)
             void setMasses();
 
             //- Material pair and gap at the build of every listed pair
             void setPairStatics(const vec3* xAll, const double* Rall);
 
-            //- Permute the set into the order of the search cells and
-            //  rebuild (nothing if the order is unchanged)
+            //- Permute the set into the search cells' order and rebuild
             void reorder();
 
 
@@ -434,16 +431,19 @@ private:
             //  histories re-keyed and turned
             void turnHistories();
 
-            //- At the solver step's end: the mean fluid force of the step
-            //  back into the frame of the step's start (the coupling
-            //  spreads it round the positions of then)
+            //- At the step's end: the step's mean fluid force back into
+            //  the frame of its start (where the coupling spreads it)
             void turnDragToStepStart();
 
 
         // Integration (demIntegration.C)
 
-            //- The coupling's fields on the set
+            //- The coupling's fields on the set (null: uncoupled)
             fluidLoad fluidLoads();
+
+            //- The set is the solids of a coupling (of a two-way one)
+            bool coupled() const { return context_.coupling.solids == &set_; }
+            bool twoWay() const { return coupled() && context_.coupling.twoWay; }
 
             //- Coupled: the mass ratios and start velocities of the step
             void beginCoupledStep();

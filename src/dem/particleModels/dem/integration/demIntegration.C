@@ -67,22 +67,13 @@ Foam::slurry::particleModels::dem::fluidLoad
 Foam::slurry::particleModels::dem::fluidLoads()
 {
     fluidLoad fl;
-    if (set_.found("fluidForce"))
+    if (coupled())
     {
-        fl.held = set_.get<vec3>("fluidForce").begin();
-    }
-    if
-    (
-        set_.found("dragCoefficient")
-     && set_.found("fluidVelocity")
-     && set_.found("dragForce")
-     && set_.found("fluidForceLast")
-    )
-    {
-        fl.beta = set_.get<double>("dragCoefficient").begin();
-        fl.fluidVelocity = set_.get<vec3>("fluidVelocity").begin();
-        fl.meanDrag = set_.get<vec3>("dragForce").begin();
-        fl.last = set_.get<vec3>("fluidForceLast").begin();
+        fl.held = set_.get(fields::fluidForce).begin();
+        fl.beta = set_.get(fields::dragCoefficient).begin();
+        fl.fluidVelocity = set_.get(fields::fluidVelocity).begin();
+        fl.meanDrag = set_.get(fields::dragForce).begin();
+        fl.last = set_.get(fields::fluidForceLast).begin();
         if (loading_.size() == set_.size() && !loading_.empty())
         {
             fl.loading = loading_.data();
@@ -99,15 +90,10 @@ void Foam::slurry::particleModels::dem::beginCoupledStep()
     const std::size_t np = set_.size();
     loading_.clear();
     startVelocity_.clear();
-    if
-    (
-        set_.found("dragCoefficient")
-     && set_.found("fluidDensity")
-     && set_.found("fluidFraction")
-    )
+    if (twoWay())
     {
-        const double* rhoF = set_.get<double>("fluidDensity").begin();
-        const double* eps = set_.get<double>("fluidFraction").begin();
+        const double* rhoF = set_.get(fields::fluidDensity).begin();
+        const double* eps = set_.get(fields::fluidFraction).begin();
         const double* R = set_.get<double>("radius").begin();
         loading_.resize(np);
         for (std::size_t i = 0; i < np; ++i)

@@ -122,11 +122,11 @@ void Foam::slurry::particleModels::dem::turnHistories()
 
 void Foam::slurry::particleModels::dem::turnDragToStepStart()
 {
-    if (!set_.found("dragForce"))
+    if (!coupled())
     {
         return;
     }
-    vec3* J = set_.get<vec3>("dragForce").begin();
+    vec3* J = set_.get(fields::dragForce).begin();
     for (std::size_t i = 0; i < stepTurn_.size(); ++i)
     {
         if (stepTurn_[i] != 0)
