@@ -197,7 +197,7 @@ Foam::slurry::viscometerControl::viscometerControl
     windowFactor_(0.5),
     windowSet_(false),
     torqueScale_(1),
-    drive_(wallDrive::named(bobWall_)),
+    drive_(wallDrive::named(dict_.db(), bobWall_)),
     detector_
     (
         input::readPositiveOrDefault

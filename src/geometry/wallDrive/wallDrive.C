@@ -3,9 +3,56 @@
 \*---------------------------------------------------------------------------*/
 
 #include "wallDrive.H"
+#include "regIOobject.H"
+#include "Time.H"
 #include "error.H"
 
 #include <algorithm>
+
+// * * * * * * * * * * * * * * * Local Classes * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace slurry
+{
+
+//- The drives of a run by name, registered on its Time as 'wallDrives'
+class wallDriveTable
+:
+    public regIOobject
+{
+public:
+
+    TypeName("wallDriveTable");
+
+    std::map<word, std::shared_ptr<wallDrive>> drives;
+
+    explicit wallDriveTable(const objectRegistry& db)
+    :
+        regIOobject
+        (
+            IOobject
+            (
+                "wallDrives",
+                db.time().constant(),
+                db,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                true
+            )
+        )
+    {}
+
+    bool writeData(Ostream&) const override
+    {
+        return true;
+    }
+};
+
+defineTypeNameAndDebug(wallDriveTable, 0);
+
+} // End namespace slurry
+} // End namespace Foam
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -17,11 +64,20 @@ Foam::slurry::wallDrive::wallDrive()
 
 std::shared_ptr<Foam::slurry::wallDrive> Foam::slurry::wallDrive::named
 (
+    const objectRegistry& db,
     const word& name
 )
 {
-    static std::map<word, std::shared_ptr<wallDrive>> drives;
-    std::shared_ptr<wallDrive>& d = drives[name];
+    if (!db.foundObject<wallDriveTable>("wallDrives"))
+    {
+        // (the registry owns the table; lookups do not change it)
+        const_cast<objectRegistry&>(db).store(new wallDriveTable(db));
+    }
+    wallDriveTable& table = const_cast<wallDriveTable&>
+    (
+        db.lookupObject<wallDriveTable>("wallDrives")
+    );
+    std::shared_ptr<wallDrive>& d = table.drives[name];
     if (!d)
     {
         d = std::make_shared<wallDrive>();

@@ -23,8 +23,10 @@ Description
     part of the run's state (saveState/restoreState), so a restart turns
     the walls exactly as the first run did.
 
-    Drives are named objects of the process (one case per process): the
-    controller and the walls find the same drive by its name.
+    Drives are registered on the run's object registry (its Time), in the
+    table 'wallDrives': the controller and the walls of a run find the same
+    drive by its name, and two runs in one process have drives of their
+    own.
 
 SourceFiles
     wallDrive.C
@@ -36,6 +38,7 @@ SourceFiles
 
 #include "word.H"
 #include "scalar.H"
+#include "objectRegistry.H"
 
 #include <map>
 #include <memory>
@@ -67,8 +70,13 @@ public:
         //- At rest: the single knot (0, 0)
         wallDrive();
 
-        //- The process-wide drive of this name (created at first use)
-        static std::shared_ptr<wallDrive> named(const word& name);
+        //- The drive of this name on the registry db (created at first
+        //  use)
+        static std::shared_ptr<wallDrive> named
+        (
+            const objectRegistry& db,
+            const word& name
+        );
 
 
     // Member functions

@@ -4,6 +4,7 @@
 
 #include "wallMotion.H"
 #include "inputChecks.H"
+#include "IOdictionary.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -18,7 +19,11 @@ Foam::slurry::wallMotion::wallMotion()
 {}
 
 
-Foam::slurry::wallMotion::wallMotion(const dictionary& wallDict)
+Foam::slurry::wallMotion::wallMotion
+(
+    const dictionary& wallDict,
+    const objectRegistry* db
+)
 :
     wallMotion()
 {
@@ -64,7 +69,21 @@ Foam::slurry::wallMotion::wallMotion(const dictionary& wallDict)
     }
     if (d->found("drive"))
     {
-        drive_ = wallDrive::named(d->get<word>("drive"));
+        // (the registry of the case dictionary the wall is part of)
+        const IOdictionary* caseDict =
+            dynamic_cast<const IOdictionary*>(&wallDict.topDict());
+        if (!db && caseDict)
+        {
+            db = &caseDict->db();
+        }
+        if (!db)
+        {
+            FatalIOErrorInFunction(*d)
+                << "Entry 'drive' in dictionary " << d->name() << ": a"
+                << " drive is set while a run goes, and this dictionary is"
+                << " not part of a case's" << nl << exit(FatalIOError);
+        }
+        drive_ = wallDrive::named(*db, d->get<word>("drive"));
     }
     if (d->found("velocity"))
     {

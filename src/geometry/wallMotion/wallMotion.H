@@ -122,7 +122,15 @@ public:
         wallMotion();
 
         //- From the wall's dictionary (reads the optional 'motion')
-        explicit wallMotion(const dictionary& wallDict);
+        //- From the 'motion' sub-dictionary of wallDict (none: fixed).  A
+        //  'drive' is found on the registry db, by default that of the
+        //  case dictionary wallDict belongs to (sphProperties,
+        //  demProperties: their Time)
+        explicit wallMotion
+        (
+            const dictionary& wallDict,
+            const objectRegistry* db = nullptr
+        );
 
 
     // Member functions

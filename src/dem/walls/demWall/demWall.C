@@ -32,7 +32,7 @@ void Foam::slurry::granular::demWall::readSurface
 {
     shape_ = shapeType::triSurface;
     input::checkEntries(dict, {"type", "file", "scale", "material", "motion"});
-    surfaceMotion_.reset(new wallMotion(dict));
+    surfaceMotion_.reset(new wallMotion(dict, &runTime));
 
     file_ = dict.get<fileName>("file", keyType::LITERAL);
     file_.expand();
@@ -91,8 +91,9 @@ void Foam::slurry::granular::demWall::makeAnalytic
 )
 {
     // It checks its own entries (the DEM ones removed, particleSide spelt
-    // as the library's fluidSide)
-    dictionary geomDict(dict);
+    // as the library's fluidSide); the copy keeps its place in the case
+    // dictionary (a 'drive' is found on that dictionary's registry)
+    dictionary geomDict(dict.parent(), dict);
     geomDict.remove("material");
     if (geomDict.found("particleSide", keyType::LITERAL))
     {
