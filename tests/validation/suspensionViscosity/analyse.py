@@ -54,6 +54,14 @@ def chateau(phi, n, muR):
     return (1 - phi) ** ((1 - n) / 2) * muR ** ((1 + n) / 2)
 
 
+def readTorque(case):
+    """torque.dat's rows (a line still being written is left out)"""
+    f = os.path.join(case, "postProcessing/viscometer/0/torque.dat")
+    rows = [l.split() for l in open(f) if not l.startswith("#")]
+    n = len(rows[0]) if rows else 0
+    return np.array([list(map(float, r)) for r in rows if len(r) == n])
+
+
 def readSteady(case):
     f = os.path.join(case, "postProcessing/viscometer/0/steadyTorque.dat")
     if not os.path.isfile(f):
@@ -76,8 +84,7 @@ def batchError(case, w, nBatches=8):
     """Standard error of the window's mean torque from nBatches batch
     means (the steps' torques are correlated: their deviation over the
     window overstates the error of the mean)"""
-    f = os.path.join(case, "postProcessing/viscometer/0/torque.dat")
-    T = np.array([list(map(float, l.split())) for l in open(f) if not l.startswith("#")])
+    T = readTorque(case)
     sel = (T[:, 0] > w[7]) & (T[:, 0] <= w[5] * (1 + 1e-12))
     t, M = T[sel, 0], T[sel, 4]
     dt = np.diff(np.concatenate([[w[7]], t]))
@@ -94,13 +101,12 @@ def batchError(case, w, nBatches=8):
 def readParts(case, window):
     """Mean parts of the torque over [windowStart, tEnd] of each speed."""
     f = os.path.join(case, "postProcessing/viscometer/0/torque.dat")
-    names, rows = None, []
+    names = None
     for l in open(f):
         if l.startswith("# Time"):
             names = l[2:].split()
-        elif not l.startswith("#"):
-            rows.append(list(map(float, l.split())))
-    T = np.array(rows)
+            break
+    T = readTorque(case)
     parts = []
     for w in window:
         sel = (T[:, 0] > w[7]) & (T[:, 0] <= w[5] * (1 + 1e-12))
@@ -108,12 +114,28 @@ def readParts(case, window):
     return parts
 
 
+def provisional(case):
+    """A case still running (no speed recorded): the mean torque over the
+    last half of the steps after its ramp, as a steadyTorque.dat row with
+    steady flag -1; None if there is no such half yet"""
+    f = os.path.join(case, "postProcessing/viscometer/0/torque.dat")
+    if not os.path.isfile(f):
+        return None
+    ramp, win = schedule(case)
+    T = readTorque(case)
+    if T.size == 0 or T[-1, 0] < ramp + win:
+        return None
+    t0 = 0.5 * (ramp + T[-1, 0])
+    sel = T[:, 0] > t0
+    return [[T[-1, 2], T[-1, 3], T[sel, 4].mean(), T[sel, 4].std(), ramp, T[-1, 0], -1, t0]]
+
+
 def main():
     runs, outDir = sys.argv[1], sys.argv[2]
     cases = {}
     for d in sorted(glob.glob(os.path.join(runs, "[np]_*"))):
         carrier, phi = os.path.basename(d).split("_", 1)
-        rows = readSteady(d)
+        rows = readSteady(d) or (provisional(d) if carrier == "n" else None)
         if rows:
             cases[(carrier, float(phi))] = (d, rows)
     if ("n", 0.0) not in cases:
@@ -132,7 +154,7 @@ def main():
         "# Relative viscosity of a suspension of equal spheres",
         "",
         "Written by `tests/validation/suspensionViscosity/analyse.py` from the runs of",
-        "`tests/validation/suspensionViscosity/run` (%s, commit %s)." % (date, commit),
+        "`tests/validation/suspensionViscosity/run`, analysed %s at commit %s." % (date, commit),
         "",
         "Shear cell: the sector3D narrow gap (5.9 d, Ri/Ro 0.922, periodic round and along the axis),",
         "100 um neutrally buoyant spheres at random in a Newtonian liquid of 0.004 Pa s at 48.7 rpm",
@@ -142,7 +164,7 @@ def main():
         "Shares: of the torque, the part that the suspension stress in the liquid's viscosity gives,",
         "and the part of the solids' contacts with the bob.",
         "",
-        "| phi | mu_r | +- | suspension share | contact share | Einstein | Batchelor-Green | Krieger-Dougherty | Boyer 2011 | closure alone | error vs reference | ramp, window, measured [s] |",
+        "| phi | mu_r | +- | suspension share | contact share | Einstein | Batchelor-Green | Krieger-Dougherty | Boyer 2011 | closure alone | error vs reference | ramp, window [s]; measured over; state |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     pts = []
@@ -170,13 +192,15 @@ def main():
             refName, refVal = "Boyer", boyer(phi)
             ok = abs(muR / refVal - 1) <= 0.25
             what = "%+.1f %% vs Boyer 2011 (25 %% allowed)" % (100 * (muR / refVal - 1))
+        what += "; %+.1f %% vs Krieger-Dougherty" % (100 * (muR / kriegerDougherty(phi) - 1))
         failures += 0 if ok else 1
         print("%s phi %.3f: mu_r %.4f +- %.4f, %s" % ("PASS" if ok else "FAIL", phi, muR, err, what))
         ramp, win = schedule(d)
+        state = {1: "steady", 0: "not steady at maxTime", -1: "still running: mean of the last half"}[int(r[6])]
         lines.append(
-            "| %.3f | %.4f | %.4f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s | %g, %g, %.3g-%.3g |"
+            "| %.3f | %.4f | %.4f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s | %g, %g, %.3g-%.3g s, %s |"
             % (phi, muR, err, susp, cont, einstein(phi), batchelorGreen(phi), kriegerDougherty(phi),
-               boyer(phi), boyerHydrodynamic(phi), "PASS" if ok else "FAIL", what, ramp, win, r[7], r[5]))
+               boyer(phi), boyerHydrodynamic(phi), "PASS" if ok else "FAIL", what, ramp, win, r[7], r[5], state))
         pts.append((phi, muR, err))
 
     # Power-law carrier: exponent and consistency ratio
