@@ -123,11 +123,16 @@ def provisional(case):
         return None
     ramp, win = schedule(case)
     T = readTorque(case)
-    if T.size == 0 or T[-1, 0] < ramp + win:
+    if T.size == 0:
         return None
-    t0 = 0.5 * (ramp + T[-1, 0])
+    # (the steps of the speed in progress, after its ramp)
+    T = T[T[:, 1] == T[-1, 1]]
+    start = T[0, 0] + ramp
+    if T[-1, 0] < start + win:
+        return None
+    t0 = 0.5 * (start + T[-1, 0])
     sel = T[:, 0] > t0
-    return [[T[-1, 2], T[-1, 3], T[sel, 4].mean(), T[sel, 4].std(), ramp, T[-1, 0], -1, t0]]
+    return [[T[-1, 2], T[-1, 3], T[sel, 4].mean(), T[sel, 4].std(), start, T[-1, 0], -1, t0]]
 
 
 def main():
@@ -135,7 +140,11 @@ def main():
     cases = {}
     for d in sorted(glob.glob(os.path.join(runs, "[np]_*"))):
         carrier, phi = os.path.basename(d).split("_", 1)
-        rows = readSteady(d) or (provisional(d) if carrier == "n" else None)
+        rows = readSteady(d) or []
+        nSpeeds = 2 if carrier == "p" else 1
+        if len(rows) < nSpeeds:
+            rows += provisional(d) or []
+        rows = rows[:nSpeeds]
         if rows:
             cases[(carrier, float(phi))] = (d, rows)
     if ("n", 0.0) not in cases:
@@ -204,30 +213,38 @@ def main():
         pts.append((phi, muR, err))
 
     # Power-law carrier: exponent and consistency ratio
-    pl = {phi: rows for (c, phi), (d, rows) in cases.items() if c == "p" and len(rows) >= 2}
+    pl = {phi: rows for (c, phi), (d, rows) in cases.items() if c == "p" and rows}
+
+    def exponent(r):
+        return (math.log(r[1][2] / r[0][2]) / math.log(r[1][1] / r[0][1])
+                if len(r) >= 2 else float("nan"))
+
     if 0.0 in pl:
         r0 = pl[0.0]
-        n0 = math.log(r0[1][2] / r0[0][2]) / math.log(r0[1][1] / r0[0][1])
+        n0 = exponent(r0)
         lines += [
             "",
             "## Power-law carrier (K 0.02 Pa s^n, n 0.5; 24.35 and 97.4 rpm)",
             "",
             "The suspension's n from the two torques, its K over the carrier's from the torque ratio at",
-            "each speed, against Chateau, Ovarlez & Trung (2008) with Boyer's mu_r and with the measured",
-            "Newtonian mu_r of the table above (interpolated).",
+            "each speed, against Chateau, Ovarlez & Trung (2008) with the closure's mu_r (BoyerHydrodynamic) and the measured",
+            "Newtonian mu_r of the table above (interpolated); nan: a speed not recorded yet; a speed",
+            "still running when analysed is the mean of the last half of its steps after the ramp (*).",
             "",
-            "| phi | n | n of the carrier run | K(phi)/K at 24.35 | at 97.4 | Chateau (Boyer mu_r) | Chateau (measured mu_r) |",
+            "| phi | n | n of the carrier run | K(phi)/K at 24.35 | at 97.4 | Chateau (the closure's mu_r) | Chateau (measured Newtonian mu_r) |",
             "|---|---|---|---|---|---|---|",
         ]
         for phi in sorted(pl):
             if phi == 0:
                 continue
             r = pl[phi]
-            n = math.log(r[1][2] / r[0][2]) / math.log(r[1][1] / r[0][1])
-            k1, k2 = r[0][2] / r0[0][2], r[1][2] / r0[1][2]
+            n = exponent(r)
+            k1 = r[0][2] / r0[0][2]
+            k2 = r[1][2] / r0[1][2] if len(r) >= 2 and len(r0) >= 2 else float("nan")
             meas = np.interp(phi, [0] + [p[0] for p in pts], [1] + [p[1] for p in pts]) if pts else float("nan")
-            lines.append("| %.2f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |"
-                         % (phi, n, n0, k1, k2, chateau(phi, 0.5, boyer(phi)), chateau(phi, 0.5, meas)))
+            star = "*" if any(x[6] == -1 for x in r) else ""
+            lines.append("| %.2f%s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |"
+                         % (phi, star, n, n0, k1, k2, chateau(phi, 0.5, boyerHydrodynamic(phi)), chateau(phi, 0.5, meas)))
             print("power law phi %.2f: n %.4f (carrier run %.4f), K ratio %.4f / %.4f" % (phi, n, n0, k1, k2))
 
     open(os.path.join(outDir, "results.md"), "w").write("\n".join(lines) + "\n")
