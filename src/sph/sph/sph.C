@@ -249,7 +249,9 @@ Foam::slurry::particleModels::sph::sph
     suspension_(false),
     initialised_(false),
     time_(0),
-    nEvaluations_(0)
+    nEvaluations_(0),
+    nSolves_(0),
+    nSolveIterations_(0)
 {
     rheology_ = rheologyModel::New(rheologyDict_);
 
@@ -268,6 +270,12 @@ Foam::slurry::particleModels::sph::sph
     set_.add<double>("density", outputAndRestart, settings_.eos.rho0);
     set_.add<double>("mass", restart, 0.0);
     set_.add<vec3>("acceleration", restart, vec3::Zero());
+    if (settings_.integration.implicit)
+    {
+        // (the last step's, from the viscous solve; 'acceleration' holds
+        // the explicit rest)
+        set_.add<vec3>("viscousAcceleration", restart, vec3::Zero());
+    }
     set_.add<double>("densityRate", restart, 0.0);
     set_.add<double>("pressure", outputAndRestart, 0.0);  // (the coupling reads it before the step)
     set_.add<double>("viscosity", outputAndRestart, 0.0);
@@ -282,6 +290,14 @@ Foam::slurry::particleModels::sph::sph
 
 Foam::slurry::particleModels::sph::~sph()
 {
+    if (nSolves_ > 0)
+    {
+        Info<< "sph (" << set_.name().c_str() << "): implicit viscosity, "
+            << nSolves_ << " solves, " << nSolveIterations_
+            << " conjugate-gradient iterations ("
+            << double(nSolveIterations_)/nSolves_ << " per solve); per step"
+            << " in postProcessing/viscousSolver" << endl;
+    }
     if (debug && search_)
     {
         const verletList& list = search_->list();
@@ -360,44 +376,57 @@ void Foam::slurry::particleModels::sph::start()
 }
 
 
+Foam::scalar Foam::slurry::particleModels::sph::viscousTimeStep() const
+{
+    // (coupled: the viscous term divides by the superficial density
+    // eps rho, so the liquid diffuses momentum at mu/(eps rho))
+    const std::size_t n = set_.size();
+    const double* mu = set_.get<double>("viscosity").begin();
+    const double* eps = fluidFraction();
+    double muMax = 0;
+    #pragma omp parallel for reduction(max:muMax) schedule(static) if(n >= parallelThreshold)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        muMax = std::max(muMax, eps ? mu[i]/eps[i] : mu[i]);
+    }
+    if (!(muMax > 0))
+    {
+        return VGREAT;
+    }
+    // The viscous operator's slowest-decaying mode sets the step
+    const scalar modeFactor =
+        settings_.viscous == viscousForm::morris
+      ? viscousTerms::morris::modeFactor
+      : viscousTerms::monaghanCleary::modeFactor;
+    const scalar h = settings_.h;
+    return settings_.viscousNumber*settings_.eos.rho0*h*h/(modeFactor*muMax);
+}
+
+
 Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
 {
     const std::size_t n = set_.size();
     const vec3* v = set_.velocity();
     const vec3* a = set_.get<vec3>("acceleration").begin();
-    const double* mu = set_.get<double>("viscosity").begin();
     // (a coupling's reaction of the last step accelerates the liquid too)
     const vec3* fc = couplingForce();
     const double* m = set_.get<double>("mass").begin();
-    // (coupled: the viscous term divides by the superficial density
-    // eps rho, so the liquid diffuses momentum at mu/(eps rho))
-    const double* eps = fluidFraction();
-    double v2 = 0, a2 = 0, muMax = 0;
+    double v2 = 0, a2 = 0;
 
-    #pragma omp parallel for reduction(max:v2, a2, muMax) schedule(static) if(n >= parallelThreshold)
+    #pragma omp parallel for reduction(max:v2, a2) schedule(static) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
         v2 = std::max(v2, v[i].squaredNorm());
         const vec3 ai = fc ? vec3(a[i] + fc[i]/m[i]) : a[i];
         a2 = std::max(a2, ai.squaredNorm());
-        muMax = std::max(muMax, eps ? mu[i]/eps[i] : mu[i]);
     }
     v2 = std::max(v2, dummies_.maxSpeedSqr());
 
     const scalar h = settings_.h;
     scalar dt = settings_.cfl*h/(settings_.eos.c0 + std::sqrt(v2));
-    if (muMax > 0)
+    if (!settings_.integration.implicit)
     {
-        // The viscous operator's slowest-decaying mode sets the step
-        const scalar modeFactor =
-            settings_.viscous == viscousForm::morris
-          ? viscousTerms::morris::modeFactor
-          : viscousTerms::monaghanCleary::modeFactor;
-        dt = min
-        (
-            dt,
-            settings_.viscousNumber*settings_.eos.rho0*h*h/(modeFactor*muMax)
-        );
+        dt = min(dt, viscousTimeStep());
     }
     if (a2 > 0)
     {
@@ -431,6 +460,13 @@ void Foam::slurry::particleModels::sph::evolve
     const vec3* fc = couplingForce();
     const double* m = set_.get<double>("mass").begin();
 
+    // (implicit: 'acceleration' is the explicit part, the predictor takes
+    // the last step's viscous acceleration too)
+    const vec3* aV =
+        settings_.integration.implicit
+      ? set_.get<vec3>("viscousAcceleration").begin()
+      : nullptr;
+
     // Kick (half step) and drift; predicted end-of-step velocity and
     // density for the force evaluation
     bool wrapped = false;
@@ -455,7 +491,7 @@ void Foam::slurry::particleModels::sph::evolve
                 wrapped = true;
             }
         }
-        vEval_[i] = v[i] + half*a[i];
+        vEval_[i] = v[i] + half*(aV ? vec3(a[i] + aV[i]) : a[i]);
         rhoEval_[i] = rho[i] + half*drho[i];
     }
 
@@ -478,6 +514,11 @@ void Foam::slurry::particleModels::sph::evolve
         }
         v[i] += half*a[i];
         rho[i] += half*drho[i];
+    }
+
+    if (settings_.integration.implicit)
+    {
+        solveViscosity(dt);
     }
 
     if (context_.runTime.timeIndex() % settings_.loadInterval == 0)

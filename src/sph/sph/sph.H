@@ -205,6 +205,8 @@ See also
 #include "sphNeighbourSearch.H"
 #include "shearRateEstimate.H"
 #include "minimumImage.H"
+#include "sphForceFields.H"
+#include "conjugateGradientSolver.H"
 #include "rheologyModel.H"
 #include "particleFields.H"
 #include "IOdictionary.H"
@@ -284,6 +286,13 @@ private:
         std::vector<double> mixtureScratch_;
         std::vector<double> suspensionShare_;
 
+        //- The walls' torque centres of the force pass
+        std::vector<vec3> wallCentres_;
+
+        //- viscousIntegration implicit: the velocities after the kicks,
+        //  the right-hand side and the solution of the viscous solve
+        std::vector<vec3> vStar_, viscousRhs_, viscousSolution_;
+
 
     // State
 
@@ -292,6 +301,15 @@ private:
         std::vector<wallLoad> loads_;
         label nEvaluations_;
         std::unique_ptr<OFstream> loadFile_;
+
+        //- viscousIntegration implicit: the last step's solves (their
+        //  iterations summed, the largest residual), the totals of the
+        //  run, the log file, and a solve that did not converge
+        conjugateGradientSolver::result lastSolve_;
+        label nSolves_;
+        label nSolveIterations_;
+        std::unique_ptr<OFstream> solverFile_;
+        std::string viscousFailure_;
 
 
     // Private member functions
@@ -396,6 +414,30 @@ private:
         //- p/rho^2 and m/rho of the nFA fluid particles (with images) and
         //  the dummies
         void pairTerms(const scalar* P, const scalar* rho, const scalar* m);
+
+        //- The constants and fields of the force pass (and of the
+        //  implicit viscous term), for pressures and viscosities with
+        //  their images
+        forceConstants forceConstantsOf(const scalar support) const;
+
+        forceFields forceFieldsOf(const scalar* P, const scalar* mu);
+
+        //- viscousIntegration implicit (sphViscousSolve.C): the viscous
+        //  term of the step by backward Euler from the velocities after
+        //  the kicks, on the state of the step's evaluation
+        void solveViscosity(const scalar dt);
+
+        template<template<int> class Kernel>
+        void dispatchViscousSolve(const scalar dt);
+
+        template<class Kernel, class Viscous>
+        void viscousSolve(const Kernel& K, const scalar dt);
+
+        //- Write the step's solves to postProcessing/viscousSolver
+        void writeSolverRecord(const scalar t);
+
+        //- The viscous time-step limit (explicit integration)
+        scalar viscousTimeStep() const;
 
         void writeLoads(const scalar t);
 

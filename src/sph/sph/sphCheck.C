@@ -4,7 +4,8 @@
 Description
     Failure detection of the SPH model: a density outside rho0 (1 +-
     maxDensityVariation), a particle faster than the speed of sound, or a
-    particle beyond a wall.
+    particle beyond a wall; an implicit viscous solve short of its
+    tolerance.
 
 \*---------------------------------------------------------------------------*/
 
@@ -115,7 +116,11 @@ std::string Foam::slurry::particleModels::sph::wallCheck() const
 
 std::string Foam::slurry::particleModels::sph::check() const
 {
-    std::string failure = densityCheck();
+    std::string failure = viscousFailure_;
+    if (failure.empty())
+    {
+        failure = densityCheck();
+    }
     if (failure.empty())
     {
         failure = speedCheck();

@@ -65,6 +65,16 @@ void Foam::slurry::particleModels::sph::writeInfo(Ostream& os) const
         << ", prefactor " << s.xi
         << " (calibration " << s.calibrationName() << ")"
         << nl
+        << "    viscousIntegration  " << s.integration.name();
+    if (s.integration.implicit)
+    {
+        os  << " (backward Euler, Jacobi-preconditioned conjugate gradients"
+            << " to a relative residual " << s.integration.tolerance
+            << " in at most " << s.integration.maxIterations
+            << " iterations, " << s.integration.picardIterations
+            << " solve(s) per step; no viscous time-step limit)";
+    }
+    os  << nl
         << "    wallVelocity        "
         << (s.morrisWallVelocity() ? "morris (beta max 8)" : "adami") << nl
         << "    bodyForce           (" << s.bodyForce[0] << ' ' << s.bodyForce[1]

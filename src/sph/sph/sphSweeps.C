@@ -16,6 +16,7 @@ Description
 #include "sphForcePass.H"
 #include "monaghanCleary.H"
 #include "morris.H"
+#include "inviscid.H"
 #include "mixtureViscosity.H"
 #include "particleFields.H"
 
@@ -216,6 +217,62 @@ void Foam::slurry::particleModels::sph::pairTerms
 }
 
 
+Foam::slurry::forceConstants
+Foam::slurry::particleModels::sph::forceConstantsOf
+(
+    const scalar support
+) const
+{
+    // With a coupling the density is the superficial one, eps rho, which
+    // varies with the solids and not with the pressure: the pressure term
+    // takes the volume form (p_a + p_b)/(rho_a rho_b), whose sum vanishes
+    // for a uniform pressure whatever eps (the form p/rho^2 would push the
+    // liquid along grad eps by p grad(eps rho)/(eps rho)^2)
+    const sphSettings& s = settings_;
+    return forceConstants
+    {
+        gravity(),
+        0.01*s.h*s.h,
+        s.xi,
+        2*s.delta*s.h*s.eos.c0,
+        s.morrisWallVelocity(),
+        s.betaMax,
+        0.01*s.dx,
+        support*support,
+        twoWayLiquid()
+    };
+}
+
+
+Foam::slurry::forceFields Foam::slurry::particleModels::sph::forceFieldsOf
+(
+    const scalar* P,
+    const scalar* mu
+)
+{
+    const PtrList<wall>& walls = dummies_.walls();
+    const label nWalls = walls.size();
+    wallCentres_.resize(nWalls);
+    for (label w = 0; w < nWalls; ++w)
+    {
+        wallCentres_[w] = walls[w].torqueCentre();
+    }
+    return forceFields
+    {
+        P,
+        mu,
+        pOverRho2_.data(),
+        mOverRho_.data(),
+        fluidFraction(),
+        // quadraticFit, cubicFit: a dummy carries the viscosity of the
+        // wall shear rate of the fit (else that of the fluid particle)
+        shearRate_.wallViscosity(nWalls, set_.size()),
+        wallCentres_.data(),
+        suspension_ ? suspensionShare_.data() : nullptr
+    };
+}
+
+
 template<class Kernel>
 void Foam::slurry::particleModels::sph::forcePass
 (
@@ -226,54 +283,17 @@ void Foam::slurry::particleModels::sph::forcePass
 )
 {
     const std::size_t nF = set_.size();
-    const sphSettings& s = settings_;
     const double* m =
         images_.withImages(set_.get<double>("mass").begin(), nF, massAll_);
     const double* P =
         images_.withImages(set_.get<double>("pressure").begin(), nF, pAll_);
     const double* mu =
         images_.withImages(set_.get<double>("viscosity").begin(), nF, muAll_);
-    const PtrList<wall>& walls = dummies_.walls();
-    const label nWalls = walls.size();
+    const label nWalls = dummies_.walls().size();
 
-    // With a coupling the density is the superficial one, eps rho, which
-    // varies with the solids and not with the pressure: the pressure term
-    // takes the volume form (p_a + p_b)/(rho_a rho_b), whose sum vanishes
-    // for a uniform pressure whatever eps (the form p/rho^2 would push the
-    // liquid along grad eps by p grad(eps rho)/(eps rho)^2)
-    const bool volumeForm = twoWayLiquid();
-    const forceConstants c
-    {
-        gravity(),
-        0.01*s.h*s.h,
-        s.xi,
-        2*s.delta*s.h*s.eos.c0,
-        s.morrisWallVelocity(),
-        s.betaMax,
-        0.01*s.dx,
-        K.support()*K.support(),
-        volumeForm
-    };
-
-    std::vector<vec3> centres(nWalls);
-    for (label w = 0; w < nWalls; ++w)
-    {
-        centres[w] = walls[w].torqueCentre();
-    }
     pairTerms(P, rho, m);
-    const forceFields fields
-    {
-        P,
-        mu,
-        pOverRho2_.data(),
-        mOverRho_.data(),
-        fluidFraction(),
-        // quadraticFit, cubicFit: a dummy carries the viscosity of the
-        // wall shear rate of the fit (else that of the fluid particle)
-        shearRate_.wallViscosity(nWalls, nF),
-        centres.data(),
-        suspension_ ? suspensionShare_.data() : nullptr
-    };
+    const forceConstants c = forceConstantsOf(K.support());
+    const forceFields fields = forceFieldsOf(P, mu);
     const sphPairFields fluid
     {
         nF, nFluidAll(), search_->positions(), v, rho, m
@@ -282,7 +302,15 @@ void Foam::slurry::particleModels::sph::forcePass
     vec3* acc = set_.get<vec3>("acceleration").begin();
     double* drho = set_.get<double>("densityRate").begin();
 
-    if (s.viscous == viscousForm::morris)
+    if (settings_.integration.implicit)
+    {
+        // (the viscous term follows the kicks: sphViscousSolve.C)
+        sphForcePass<Kernel, viscousTerms::inviscid>
+        (
+            K, search_->list(), separation, fluid, dummies, fields, c
+        ).evaluate(acc, drho, nWalls, loads_);
+    }
+    else if (settings_.viscous == viscousForm::morris)
     {
         sphForcePass<Kernel, viscousTerms::morris>
         (

@@ -285,7 +285,8 @@ Foam::slurry::sphSettings::sphSettings
             "maxDensityVariation", "timeStep", "wallLayers", "wallLoads",
             "walls", "viscousCalibration", "wallVelocity",
             "hydrostaticSurface", "wallRepulsion", "bodyForce",
-            "rotationalPeriodicity", "neighbourSkin"
+            "rotationalPeriodicity", "neighbourSkin", "viscousIntegration",
+            "implicitCoeffs"
         }
     );
     readPeriodicity(d, context);
@@ -293,6 +294,7 @@ Foam::slurry::sphSettings::sphSettings
     readResolution(d);
     readEquationOfState(d);
     readViscousTerm(d);
+    integration.read(d);
     readShearRateCorrection(d);
     delta = input::readInRangeOrDefault
     (

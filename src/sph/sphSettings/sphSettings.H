@@ -25,6 +25,7 @@ SourceFiles
 #include "sphKernels.H"
 #include "taitEquation.H"
 #include "sectorPeriodicity.H"
+#include "viscousIntegration.H"
 #include "dictionary.H"
 
 #include <memory>
@@ -67,6 +68,9 @@ public:
         taitEquation eos;
 
         viscousForm viscous;
+
+        //- Explicit or implicit (backward Euler) viscous term
+        viscousIntegration integration;
 
         //- Prefactor of the viscous sum: xi of monaghanCleary, or the
         //  factor of morris (1 in the continuum limit)

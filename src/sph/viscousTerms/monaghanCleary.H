@@ -43,6 +43,10 @@ struct monaghanCleary
     //  nu [lap v + 2 grad div v]): the viscous time step is 3 times shorter
     static constexpr double modeFactor = 3;
 
+    //- The acceleration is along r_ab, linear in v_ab.r_ab (c F r_ab):
+    //  implicitViscousTerm
+    static constexpr bool projected = true;
+
     //- The pair coefficient c of a_visc = c grad W, from the viscosities,
     //  m_b/rho_b, 1/rho_a, F (grad W = F r_ab), v_ab.r_ab and r_ab^2
     static inline double coefficient

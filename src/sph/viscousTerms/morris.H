@@ -47,6 +47,9 @@ struct morris
     //- The viscous time step of the Laplacian
     static constexpr double modeFactor = 1;
 
+    //- The acceleration is c v_ab (not along r_ab): implicitViscousTerm
+    static constexpr bool projected = false;
+
     //- The pair coefficient c of a_visc = c v_ab, from the viscosities,
     //  m_b/rho_b, 1/rho_a, F (grad W = F r_ab), v_ab.r_ab and r_ab^2
     static inline double coefficient

@@ -1,0 +1,276 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "implicitViscousTerm.H"
+#include "noSlipVelocity.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class Kernel, class Viscous>
+void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::accelerations
+(
+    const vec3* vAll,
+    const bool withConstants,
+    vec3* acc
+) const
+{
+    const std::size_t nF = fluid_.nFluid;
+    #pragma omp parallel for schedule(static) if(nF >= neighbourThreshold)
+    for (std::size_t a = 0; a < nF; ++a)
+    {
+        const std::size_t k0 = list_.begin(a);
+        const std::size_t kF = k0 + nFluidPairs_[a];
+        const std::size_t kW = kF + nWallPairs_[a];
+        const vec3 vA = vAll[a];
+        vec3 accA = vec3::Zero();
+        for (std::size_t k = k0; k < kF; ++k)
+        {
+            accA += s_[k]*project(r_[k], vA - vAll[b_[k]]);
+        }
+        for (std::size_t k = kF; k < kW; ++k)
+        {
+            const vec3 vAW =
+                withConstants ? vec3(beta_[k]*vA + g_[k]) : vec3(beta_[k]*vA);
+            accA += s_[k]*project(r_[k], vAW);
+        }
+        acc[a] = accA;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class Kernel, class Viscous>
+Foam::slurry::implicitViscousTerm<Kernel, Viscous>::implicitViscousTerm
+(
+    const Kernel& K,
+    const verletList& list,
+    const minimumImage& separation,
+    const sphPairFields& fluid,
+    const dummyFields& dummies,
+    const sphSectorImages& images,
+    const forceFields& fields,
+    const forceConstants& c,
+    const double dt
+)
+:
+    list_(list),
+    fluid_(fluid),
+    dummies_(dummies),
+    images_(images),
+    dt_(dt)
+{
+    const std::size_t nF = fluid.nFluid;
+    const std::size_t nFA = fluid.nFluidAll;
+    const std::size_t nPairs = nF > 0 ? list.end(nF - 1) : 0;
+    nFluidPairs_.assign(nF, 0);
+    nWallPairs_.assign(nF, 0);
+    b_.resize(nPairs);
+    s_.resize(nPairs);
+    r_.resize(nPairs);
+    beta_.resize(nPairs);
+    g_.resize(nPairs);
+
+    const dummyFields& W = dummies;
+    const double* mu = fields.mu;
+    const double* mr = fields.mOverRho;
+    const double* muWall = fields.muWall;
+
+    #pragma omp parallel for schedule(static) if(nF >= neighbourThreshold)
+    for (std::size_t a = 0; a < nF; ++a)
+    {
+        const vec3& xA = fluid.x[a];
+        const double invRhoA = 1/fluid.rho[a];
+        const double muA = mu[a];
+        const std::size_t k0 = list.begin(a);
+        const std::size_t k1 = list.end(a);
+
+        // The fluid neighbours first (the row is ascending: fluid, then
+        // images, then dummies), then the dummies, both within 2h
+        std::size_t k = k0;
+        std::size_t q = k0;
+        for (; k < k1 && list[k] < nFA; ++k)
+        {
+            const std::uint32_t b = list[k];
+            const vec3 d = separation(xA, fluid.x[b]);
+            const double r2 = d.squaredNorm();
+            if (r2 >= c.rc2)
+            {
+                continue;
+            }
+            const double F = K.F(std::sqrt(r2));
+            b_[q] = b;
+            s_[q] =
+                (Viscous::projected ? F : 1.0)
+               *Viscous::coefficient
+                (
+                    c.xi, muA, mu[b], mr[b], invRhoA, F, 1.0, r2, c.eta2
+                );
+            r_[q] = d;
+            ++q;
+        }
+        nFluidPairs_[a] = std::uint32_t(q - k0);
+
+        for (; k < k1; ++k)
+        {
+            const std::uint32_t b = list[k];
+            const vec3 d = separation(xA, fluid.x[b]);
+            const double r2 = d.squaredNorm();
+            if (r2 >= c.rc2)
+            {
+                continue;
+            }
+            const double F = K.F(std::sqrt(r2));
+            const std::size_t w = b - nFA;
+            const double muB = muWall ? muWall[W.wall[w]*nF + a] : muA;
+            b_[q] = b;
+            s_[q] =
+                (Viscous::projected ? F : 1.0)
+               *Viscous::coefficient
+                (
+                    c.xi, muA, muB, mr[b], invRhoA, F, 1.0, r2, c.eta2
+                );
+            r_[q] = d;
+            if (c.morrisWall)
+            {
+                // v_ab = beta (v_a - v_wa) + (v_wa - v_w)
+                const double beta = morrisBeta
+                (
+                    W.fluidDistance[W.wall[w]*nF + a], W.depth[w],
+                    c.minWallDistance, c.betaMax
+                );
+                const vec3 vWa = W.poses[W.wall[w]].velocityAt(xA);
+                beta_[q] = beta;
+                g_[q] = (1 - beta)*vWa - W.v[w];
+            }
+            else
+            {
+                beta_[q] = 1;
+                g_[q] = -W.vGhost[w];
+            }
+            ++q;
+        }
+        nWallPairs_[a] = std::uint32_t(q - k0) - nFluidPairs_[a];
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class Kernel, class Viscous>
+void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::apply
+(
+    const double* x,
+    double* y
+) const
+{
+    const std::size_t nF = fluid_.nFluid;
+    const vec3* X = reinterpret_cast<const vec3*>(x);
+    vec3* Y = reinterpret_cast<vec3*>(y);
+    const vec3* XAll = images_.withImages(X, nF, xAll_);
+    accelerations(XAll, false, Y);
+    const double* m = fluid_.m;
+    #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
+    for (std::size_t a = 0; a < nF; ++a)
+    {
+        Y[a] = m[a]*(X[a] - dt_*Y[a]);
+    }
+}
+
+
+template<class Kernel, class Viscous>
+void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::diagonal
+(
+    double* d
+) const
+{
+    const std::size_t nF = fluid_.nFluid;
+    const double* m = fluid_.m;
+    #pragma omp parallel for schedule(static) if(nF >= neighbourThreshold)
+    for (std::size_t a = 0; a < nF; ++a)
+    {
+        // d a_a/d v_a: the sum of the pairs' diagonals (an image of a
+        // itself, across a narrow sector, is a neighbour like another)
+        const std::size_t k0 = list_.begin(a);
+        const std::size_t kF = k0 + nFluidPairs_[a];
+        const std::size_t kW = kF + nWallPairs_[a];
+        vec3 dA = vec3::Zero();
+        for (std::size_t k = k0; k < kW; ++k)
+        {
+            const double w = k < kF ? s_[k] : s_[k]*beta_[k];
+            dA += Viscous::projected ? vec3(w*r_[k].cwiseProduct(r_[k])) : vec3(w, w, w);
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+            d[3*a + i] = m[a]*(1 - dt_*dA[i]);
+        }
+    }
+}
+
+
+template<class Kernel, class Viscous>
+void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::rightHandSide
+(
+    const vec3* vStar,
+    vec3* b
+) const
+{
+    const std::size_t nF = fluid_.nFluid;
+    const double* m = fluid_.m;
+    acceleration(vStar, b);
+    for (std::size_t a = 0; a < nF; ++a)
+    {
+        b[a] *= dt_*m[a];
+    }
+}
+
+
+template<class Kernel, class Viscous>
+void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::acceleration
+(
+    const vec3* v,
+    vec3* acc
+) const
+{
+    accelerations(images_.withImages(v, fluid_.nFluid, xAll_), true, acc);
+}
+
+
+template<class Kernel, class Viscous>
+void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::addWallLoads
+(
+    const vec3* v,
+    const forceFields& fields,
+    std::vector<wallLoad>& loads
+) const
+{
+    // In particle order, one thread: the same sums whatever the threads
+    const std::size_t nF = fluid_.nFluid;
+    const std::size_t nFA = fluid_.nFluidAll;
+    for (std::size_t a = 0; a < nF; ++a)
+    {
+        const std::size_t kF = list_.begin(a) + nFluidPairs_[a];
+        const std::size_t kW = kF + nWallPairs_[a];
+        for (std::size_t k = kF; k < kW; ++k)
+        {
+            const std::uint32_t b = b_[k];
+            const int wi = dummies_.wall[b - nFA];
+            wallLoad& L = loads[wi];
+            const vec3 fV =
+                -fluid_.m[a]*s_[k]*project(r_[k], beta_[k]*v[a] + g_[k]);
+            const vec3 arm = fluid_.x[b] - fields.centres[wi];
+            L.forceViscous += fV;
+            L.torqueViscous += arm.cross(fV);
+            if (fields.suspensionShare)
+            {
+                const vec3 fS = fields.suspensionShare[a]*fV;
+                L.forceSuspension += fS;
+                L.torqueSuspension += arm.cross(fS);
+            }
+        }
+    }
+}
+
+
+// ************************************************************************* //
