@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particleModel.H"
+#include "particleFields.H"
 #include "inputChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -37,6 +38,25 @@ Foam::slurry::particleModel::particleModel
 const Foam::dictionary& Foam::slurry::particleModel::coeffs() const
 {
     return dict_.optionalSubDict(dict_.get<word>("model") + "Coeffs");
+}
+
+
+void Foam::slurry::particleModel::scaleMotion(const scalar f)
+{
+    const std::size_t n = set_.size();
+    vec3* v = set_.velocity();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        v[i] *= f;
+    }
+    if (set_.found(fields::angularVelocity))
+    {
+        vec3* w = set_.get(fields::angularVelocity).begin();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            w[i] *= f;
+        }
+    }
 }
 
 

@@ -139,6 +139,11 @@ public:
         //- Describe a model-specific instability (empty: none)
         virtual std::string check() const { return std::string(); }
 
+        //- Scale the set's motion by f (a warm start to a new driving
+        //  speed): its velocities and angular velocities; a model with
+        //  more state linear in the velocities scales that too
+        virtual void scaleMotion(const scalar f);
+
         //- Internal state of the model held in particleSet form (e.g. DEM
         //  contact histories: one 'particle' per contact), saved in the
         //  checkpoint beside the particle sets and restored before

@@ -26,10 +26,17 @@ void Foam::slurry::viscometerControl::beginStage(const scalar t)
     detector_.reset(minWindow_);
     if (!finished())
     {
-        drive_->rampTo(t, radPerSecond(rpm_[stage_]), rampTime_);
+        // (a warm start goes to the next speed at once, the solver scaling
+        // the motion of every set to it)
+        drive_->rampTo
+        (
+            t, radPerSecond(rpm_[stage_]),
+            warmStart_ && stage_ > 0 ? 0 : rampTime_
+        );
         Info<< "viscometer: t = " << t << ", speed " << stage_ + 1 << '/'
             << rpm_.size() << ": ramp to " << rpm_[stage_] << " rpm ("
             << radPerSecond(rpm_[stage_]) << " rad/s)" << endl;
+        setFlowScale(t);
     }
 }
 
@@ -212,7 +219,9 @@ Foam::slurry::viscometerControl::viscometerControl
         )
     ),
     stage_(0),
-    stageStart_(0)
+    stageStart_(0),
+    mach_(0),
+    warmStart_(false)
 {
     // The description with its defaults (the reader viscometerSetup and
     // flowCurve use as well)
@@ -233,9 +242,10 @@ Foam::slurry::viscometerControl::viscometerControl
             "speeds", "rampTime", "resolution", "bobWall", "steadyState",
             "solidsMassFraction", "solidsSet", "wallMaterial", "slabThickness",
             "sectorAngle", "solidsArrangement", "solidsSeed",
-            "flowCurve"
+            "flowCurve", "speedOfSound", "mach", "warmStart"
         }
     );
+    readSoundSpeed();
     const dictionary& steady = input::subDict(dict_, "steadyState");
     input::checkEntries
     (
@@ -340,6 +350,7 @@ void Foam::slurry::viscometerControl::start
         Info<< "viscometer: continuing speed " << stage_ + 1 << '/'
             << rpm_.size() << " (" << rpm_[stage_] << " rpm), "
             << records_.size() << " recorded" << endl;
+        setFlowScale(t);
     }
 }
 
@@ -404,6 +415,7 @@ void Foam::slurry::viscometerControl::update
     {
         return;
     }
+    setFlowScale(t);
     OFstream& os = *torqueFile_;
     os  << t << ' ' << stage_ + 1 << ' ' << rpm_[stage_] << ' '
         << drive_->omega(t) << ' ' << total;

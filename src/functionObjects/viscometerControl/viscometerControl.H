@@ -57,6 +57,18 @@ Description
     Its state (speed index, partial window sums, drive knots, records) is
     in the checkpoints: a restart continues the schedule exactly.
 
+    With 'speedOfSound perSpeed' the schedule gives the run its flowScale
+    for each speed (the bob's surface speed Omega Ri across the gap Ro -
+    Ri, and the Mach number 'mach'; during a ramp the larger of the two
+    speeds): the SPH liquid's speed of sound then follows it
+    (flowSoundSpeed.H: the inertial, viscous and hydrostatic bounds), so
+    that a slow speed is not run at the acoustic time step of the fastest.
+    'fixed' (default) keeps constant/sphProperties' speed of sound.
+    'warmStart yes' (with perSpeed) goes to each speed after the first at
+    once instead of over a ramp, and the solver scales the motion of every
+    set by the ratio of the speeds (sphDemSolver::warmStart): exact for a
+    power-law liquid, whose Couette profile is proportional to the speed.
+
 Usage
     constant/viscometerProperties (entries read here; viscometerSetup and
     flowCurve read the geometry entries too):
@@ -68,6 +80,9 @@ Usage
         speeds       (3.5 6.76 13.05 25.2 48.7 94 181.5 350);   // [rpm] (1)
         rampTime     0.005;       // [s]
         bobWall      bob;         // wall (and drive) name, default bob
+        speedOfSound perSpeed;    // optional: fixed (default) | perSpeed
+        mach         0.1;         // optional, perSpeed: Mach number kept
+        warmStart    yes;         // optional, perSpeed: scale, not ramp (no)
         steadyState
         {
             window       0.002;   // shortest window [s]
@@ -172,6 +187,12 @@ private:
 
         std::unique_ptr<OFstream> torqueFile_;
 
+        //- speedOfSound perSpeed: the Mach number kept (0: fixed)
+        scalar mach_;
+
+        //- Scale the motion to each new speed instead of ramping
+        bool warmStart_;
+
 
     // Private member functions
 
@@ -202,6 +223,13 @@ private:
         //- Log the gap Reynolds number for a torque at the current speed,
         //  with a warning above Taylor's limit
         void checkLaminar(const scalar torque, const scalar rho) const;
+
+        //- speedOfSound perSpeed: the run's flowScale for the speed at t
+        //  (viscometerControlFlowScale.C)
+        void setFlowScale(const scalar t) const;
+
+        //- Read 'speedOfSound' and 'mach'
+        void readSoundSpeed();
 
 
 public:

@@ -245,7 +245,8 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     checkSeconds_(0),
     sortSeconds_(0),
     writeSeconds_(0),
-    backupSeconds_(0)
+    backupSeconds_(0),
+    warmStartVelocity_(0)
 {
     readControls();
     readSets();
@@ -317,6 +318,8 @@ void Foam::slurry::sphDemSolver::evolve()
         keepLastGood();
     }
     backupSeconds_ += secondsSince(t0);
+
+    warmStart();
 
     // With a coupling: the fluid forces on the solids from the state at
     // the start of the step (before the step is chosen, which may depend

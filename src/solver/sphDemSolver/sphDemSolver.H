@@ -163,6 +163,13 @@ class sphDemSolver
             double backupSeconds_;
 
 
+        // Warm start
+
+            //- The run's flowScale velocity the motion was last scaled to
+            //  (0: none yet)
+            scalar warmStartVelocity_;
+
+
     // Private member functions
 
         static double secondsSince(const clock::time_point t0);
@@ -184,6 +191,11 @@ class sphDemSolver
 
         //- Copy the sets and the models' state as the last good state
         void keepLastGood();
+
+        //- A warm start asked for by the run's flowScale (the viscometer's
+        //  schedule): the motion of every set scaled by the ratio of its
+        //  new velocity to the last (sphDemSolverWarmStart.C)
+        void warmStart();
 
         //- The step's deltaT: adjustable, or the fixed one checked
         //  against the models' limits at the first step

@@ -111,6 +111,8 @@ void Foam::slurry::sphDemSolver::loadState()
     {
         m.restoreState(state.values);
     }
+    const auto w = state.values.find("solver.warmStartVelocity");
+    warmStartVelocity_ = (w != state.values.end()) ? w->second : 0;
 }
 
 
@@ -158,6 +160,10 @@ Foam::slurry::sphDemSolver::currentState() const
         m.saveState(state.values);
     }
     system_.saveState(state.values);
+    if (warmStartVelocity_ > 0)
+    {
+        state.values["solver.warmStartVelocity"] = warmStartVelocity_;
+    }
     return state;
 }
 

@@ -422,8 +422,10 @@ Foam::scalar Foam::slurry::particleModels::sph::maxDeltaT() const
     }
     v2 = std::max(v2, dummies_.maxSpeedSqr());
 
+    // (the larger of the speeds of sound before and after new flow scales)
     const scalar h = settings_.h;
-    scalar dt = settings_.cfl*h/(settings_.eos.c0 + std::sqrt(v2));
+    const scalar c0 = std::max(settings_.eos.c0, pendingSoundSpeed());
+    scalar dt = settings_.cfl*h/(c0 + std::sqrt(v2));
     if (!settings_.integration.implicit)
     {
         dt = min(dt, viscousTimeStep());
@@ -442,6 +444,8 @@ void Foam::slurry::particleModels::sph::evolve
     const scalar dt
 )
 {
+    followFlowScale();
+
     const std::size_t n = set_.size();
     vec3* x = set_.position();
     vec3* v = set_.velocity();

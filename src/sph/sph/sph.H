@@ -207,6 +207,8 @@ See also
 #include "minimumImage.H"
 #include "sphForceFields.H"
 #include "conjugateGradientSolver.H"
+#include "implicitViscousTerm.H"
+#include "flowScale.H"
 #include "rheologyModel.H"
 #include "particleFields.H"
 #include "IOdictionary.H"
@@ -292,6 +294,7 @@ private:
         //- viscousIntegration implicit: the velocities after the kicks,
         //  the right-hand side and the solution of the viscous solve
         std::vector<vec3> vStar_, viscousRhs_, viscousSolution_;
+        implicitViscousPairs viscousPairs_;
 
 
     // State
@@ -310,6 +313,10 @@ private:
         label nSolveIterations_;
         std::unique_ptr<OFstream> solverFile_;
         std::string viscousFailure_;
+
+        //- The run's flowScale that the speed of sound was last set for
+        //  (sphSoundSpeed.C; unset: sphProperties' c0)
+        flowScale::value flowScaleApplied_;
 
 
     // Private member functions
@@ -439,6 +446,18 @@ private:
         //- The viscous time-step limit (explicit integration)
         scalar viscousTimeStep() const;
 
+        //- The speed of sound for the flow scales s (sphSoundSpeed.C),
+        //  and which bound sets it
+        scalar flowSoundSpeedOf(const flowScale::value& s, std::string& why) const;
+
+        //- The speed of sound of the next step: that of new flow scales
+        //  of the run, else the current one
+        scalar pendingSoundSpeed() const;
+
+        //- New flow scales of the run: the speed of sound for them, the
+        //  densities mapped to keep the pressures
+        void followFlowScale();
+
         void writeLoads(const scalar t);
 
         //- The first failure of the density, speed or wall checks
@@ -500,6 +519,10 @@ public:
         scalar maxDeltaT() const override;
         void evolve(const scalar t, const scalar dt) override;
         std::string check() const override;
+
+        //- The velocities, and the viscous accelerations of implicit
+        //  viscosity, times f
+        void scaleMotion(const scalar f) override;
         void saveState(std::map<std::string, double>& s) const override;
         void restoreState(const std::map<std::string, double>& s) override;
         void wallSurfaces

@@ -18,6 +18,15 @@ void Foam::slurry::particleModels::sph::saveState
 {
     s[set_.name() + ".sph.initialised"] = initialised_ ? 1 : 0;
     dummies_.saveLayouts(set_.name() + ".sph.wall.", s);
+    if (flowScaleApplied_.isSet())
+    {
+        // The speed of sound that follows the run's flow scales
+        const std::string key = set_.name() + ".sph.flowScale.";
+        s[key + "c0"] = settings_.eos.c0;
+        s[key + "velocity"] = flowScaleApplied_.velocity;
+        s[key + "length"] = flowScaleApplied_.length;
+        s[key + "mach"] = flowScaleApplied_.mach;
+    }
 }
 
 
@@ -30,6 +39,14 @@ void Foam::slurry::particleModels::sph::restoreState
     initialised_ = (it != s.end() && it->second > 0);
     search_->invalidate();
     dummies_.restoreLayouts(set_.name() + ".sph.wall.", s);
+    const std::string key = set_.name() + ".sph.flowScale.";
+    if (s.count(key + "c0"))
+    {
+        settings_.eos.c0 = s.at(key + "c0");
+        flowScaleApplied_.velocity = s.at(key + "velocity");
+        flowScaleApplied_.length = s.at(key + "length");
+        flowScaleApplied_.mach = s.at(key + "mach");
+    }
 }
 
 

@@ -140,7 +140,8 @@ void Foam::slurry::particleModels::sph::viscousSolve
         const forceFields f = forceFieldsOf(P, mu);
         const implicitViscousTerm<Kernel, Viscous> A
         (
-            K, search_->list(), separation, fluid, dummies, images_, f, c, dt
+            K, search_->list(), separation, fluid, dummies, images_, f, c, dt,
+            viscousPairs_
         );
         A.rightHandSide(vStar_.data(), viscousRhs_.data());
         const conjugateGradientSolver::result r = cg.solve
@@ -201,9 +202,16 @@ void Foam::slurry::particleModels::sph::writeSolverRecord(const scalar t)
             << "# Time step iterations residual" << endl;
         solverFile_->precision(10);
     }
+    // (flushed every 100 steps and at the end: a line per step costs no
+    // system call)
+    const label step = context_.runTime.timeIndex();
     *solverFile_
-        << t << ' ' << context_.runTime.timeIndex() << ' '
-        << lastSolve_.iterations << ' ' << lastSolve_.residual << endl;
+        << t << ' ' << step << ' ' << lastSolve_.iterations << ' '
+        << lastSolve_.residual << '\n';
+    if (step % 100 == 0)
+    {
+        solverFile_->flush();
+    }
 }
 
 

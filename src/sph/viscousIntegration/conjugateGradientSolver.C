@@ -41,6 +41,9 @@ class matrixFree
 {
     const Foam::slurry::linearOperator& A_;
 
+    //- The product of the last apply (kept: no allocation per product)
+    mutable Eigen::VectorXd y_;
+
 public:
 
     typedef double Scalar;
@@ -59,6 +62,8 @@ public:
     Eigen::Index cols() const { return Eigen::Index(A_.size()); }
 
     const Foam::slurry::linearOperator& op() const { return A_; }
+
+    Eigen::VectorXd& product() const { return y_; }
 
     template<class Rhs>
     Eigen::Product<matrixFree, Rhs, Eigen::AliasFreeProduct> operator*
@@ -147,7 +152,8 @@ namespace internal
         )
         {
             const Eigen::Ref<const Eigen::VectorXd> x(rhs);
-            Eigen::VectorXd y(x.size());
+            Eigen::VectorXd& y = lhs.product();
+            y.resize(x.size());
             lhs.op().apply(x.data(), y.data());
             dst += alpha*y;
         }

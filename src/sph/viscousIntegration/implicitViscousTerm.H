@@ -58,6 +58,31 @@ namespace slurry
 {
 
 /*---------------------------------------------------------------------------*\
+                   Struct implicitViscousPairs Declaration
+\*---------------------------------------------------------------------------*/
+
+//- The pair coefficients of the rows, kept by the caller from step to step
+//  (their memory is reused, not allocated and faulted in at every step)
+struct implicitViscousPairs
+{
+    //- Of each fluid row, at the row's offset in the Verlet list: the
+    //  counts of fluid and of dummy pairs, neighbour, coefficient s,
+    //  separation r_ab
+    std::vector<std::uint32_t> nFluidPairs, nWallPairs;
+    std::vector<std::uint32_t> b;
+    std::vector<double> s;
+    std::vector<vec3> r;
+
+    //- Of the dummy pairs (after the row's fluid pairs): beta and g
+    std::vector<double> beta;
+    std::vector<vec3> g;
+
+    //- The velocities with their images (scratch of apply)
+    std::vector<vec3> xAll;
+};
+
+
+/*---------------------------------------------------------------------------*\
                     Class implicitViscousTerm Declaration
 \*---------------------------------------------------------------------------*/
 
@@ -76,19 +101,8 @@ class implicitViscousTerm
         //- Time step of the backward-Euler system
         double dt_;
 
-        //- Pairs of each fluid row at the row's offset in the Verlet list:
-        //  count, neighbour, coefficient s, separation r_ab
-        std::vector<std::uint32_t> nFluidPairs_, nWallPairs_;
-        std::vector<std::uint32_t> b_;
-        std::vector<double> s_;
-        std::vector<vec3> r_;
-
-        //- Of the dummy pairs (after the row's fluid pairs): beta and g
-        std::vector<double> beta_;
-        std::vector<vec3> g_;
-
-        //- The velocities with their images (scratch of apply)
-        mutable std::vector<vec3> xAll_;
+        //- The coefficients (the caller's storage)
+        implicitViscousPairs& p_;
 
 
     // Private member functions
@@ -127,7 +141,8 @@ public:
             const sphSectorImages& images,
             const forceFields& fields,
             const forceConstants& c,
-            const double dt
+            const double dt,
+            implicitViscousPairs& storage
         );
 
 

@@ -20,19 +20,19 @@ void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::accelerations
     for (std::size_t a = 0; a < nF; ++a)
     {
         const std::size_t k0 = list_.begin(a);
-        const std::size_t kF = k0 + nFluidPairs_[a];
-        const std::size_t kW = kF + nWallPairs_[a];
+        const std::size_t kF = k0 + p_.nFluidPairs[a];
+        const std::size_t kW = kF + p_.nWallPairs[a];
         const vec3 vA = vAll[a];
         vec3 accA = vec3::Zero();
         for (std::size_t k = k0; k < kF; ++k)
         {
-            accA += s_[k]*project(r_[k], vA - vAll[b_[k]]);
+            accA += p_.s[k]*project(p_.r[k], vA - vAll[p_.b[k]]);
         }
         for (std::size_t k = kF; k < kW; ++k)
         {
             const vec3 vAW =
-                withConstants ? vec3(beta_[k]*vA + g_[k]) : vec3(beta_[k]*vA);
-            accA += s_[k]*project(r_[k], vAW);
+                withConstants ? vec3(p_.beta[k]*vA + p_.g[k]) : vec3(p_.beta[k]*vA);
+            accA += p_.s[k]*project(p_.r[k], vAW);
         }
         acc[a] = accA;
     }
@@ -52,25 +52,27 @@ Foam::slurry::implicitViscousTerm<Kernel, Viscous>::implicitViscousTerm
     const sphSectorImages& images,
     const forceFields& fields,
     const forceConstants& c,
-    const double dt
+    const double dt,
+    implicitViscousPairs& storage
 )
 :
     list_(list),
     fluid_(fluid),
     dummies_(dummies),
     images_(images),
-    dt_(dt)
+    dt_(dt),
+    p_(storage)
 {
     const std::size_t nF = fluid.nFluid;
     const std::size_t nFA = fluid.nFluidAll;
     const std::size_t nPairs = nF > 0 ? list.end(nF - 1) : 0;
-    nFluidPairs_.assign(nF, 0);
-    nWallPairs_.assign(nF, 0);
-    b_.resize(nPairs);
-    s_.resize(nPairs);
-    r_.resize(nPairs);
-    beta_.resize(nPairs);
-    g_.resize(nPairs);
+    p_.nFluidPairs.resize(nF);
+    p_.nWallPairs.resize(nF);
+    p_.b.resize(nPairs);
+    p_.s.resize(nPairs);
+    p_.r.resize(nPairs);
+    p_.beta.resize(nPairs);
+    p_.g.resize(nPairs);
 
     const dummyFields& W = dummies;
     const double* mu = fields.mu;
@@ -100,17 +102,17 @@ Foam::slurry::implicitViscousTerm<Kernel, Viscous>::implicitViscousTerm
                 continue;
             }
             const double F = K.F(std::sqrt(r2));
-            b_[q] = b;
-            s_[q] =
+            p_.b[q] = b;
+            p_.s[q] =
                 (Viscous::projected ? F : 1.0)
                *Viscous::coefficient
                 (
                     c.xi, muA, mu[b], mr[b], invRhoA, F, 1.0, r2, c.eta2
                 );
-            r_[q] = d;
+            p_.r[q] = d;
             ++q;
         }
-        nFluidPairs_[a] = std::uint32_t(q - k0);
+        p_.nFluidPairs[a] = std::uint32_t(q - k0);
 
         for (; k < k1; ++k)
         {
@@ -124,14 +126,14 @@ Foam::slurry::implicitViscousTerm<Kernel, Viscous>::implicitViscousTerm
             const double F = K.F(std::sqrt(r2));
             const std::size_t w = b - nFA;
             const double muB = muWall ? muWall[W.wall[w]*nF + a] : muA;
-            b_[q] = b;
-            s_[q] =
+            p_.b[q] = b;
+            p_.s[q] =
                 (Viscous::projected ? F : 1.0)
                *Viscous::coefficient
                 (
                     c.xi, muA, muB, mr[b], invRhoA, F, 1.0, r2, c.eta2
                 );
-            r_[q] = d;
+            p_.r[q] = d;
             if (c.morrisWall)
             {
                 // v_ab = beta (v_a - v_wa) + (v_wa - v_w)
@@ -141,17 +143,17 @@ Foam::slurry::implicitViscousTerm<Kernel, Viscous>::implicitViscousTerm
                     c.minWallDistance, c.betaMax
                 );
                 const vec3 vWa = W.poses[W.wall[w]].velocityAt(xA);
-                beta_[q] = beta;
-                g_[q] = (1 - beta)*vWa - W.v[w];
+                p_.beta[q] = beta;
+                p_.g[q] = (1 - beta)*vWa - W.v[w];
             }
             else
             {
-                beta_[q] = 1;
-                g_[q] = -W.vGhost[w];
+                p_.beta[q] = 1;
+                p_.g[q] = -W.vGhost[w];
             }
             ++q;
         }
-        nWallPairs_[a] = std::uint32_t(q - k0) - nFluidPairs_[a];
+        p_.nWallPairs[a] = std::uint32_t(q - k0) - p_.nFluidPairs[a];
     }
 }
 
@@ -168,7 +170,7 @@ void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::apply
     const std::size_t nF = fluid_.nFluid;
     const vec3* X = reinterpret_cast<const vec3*>(x);
     vec3* Y = reinterpret_cast<vec3*>(y);
-    const vec3* XAll = images_.withImages(X, nF, xAll_);
+    const vec3* XAll = images_.withImages(X, nF, p_.xAll);
     accelerations(XAll, false, Y);
     const double* m = fluid_.m;
     #pragma omp parallel for schedule(static) if(nF >= parallelThreshold)
@@ -193,13 +195,13 @@ void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::diagonal
         // d a_a/d v_a: the sum of the pairs' diagonals (an image of a
         // itself, across a narrow sector, is a neighbour like another)
         const std::size_t k0 = list_.begin(a);
-        const std::size_t kF = k0 + nFluidPairs_[a];
-        const std::size_t kW = kF + nWallPairs_[a];
+        const std::size_t kF = k0 + p_.nFluidPairs[a];
+        const std::size_t kW = kF + p_.nWallPairs[a];
         vec3 dA = vec3::Zero();
         for (std::size_t k = k0; k < kW; ++k)
         {
-            const double w = k < kF ? s_[k] : s_[k]*beta_[k];
-            dA += Viscous::projected ? vec3(w*r_[k].cwiseProduct(r_[k])) : vec3(w, w, w);
+            const double w = k < kF ? p_.s[k] : p_.s[k]*p_.beta[k];
+            dA += Viscous::projected ? vec3(w*p_.r[k].cwiseProduct(p_.r[k])) : vec3(w, w, w);
         }
         for (int i = 0; i < 3; ++i)
         {
@@ -233,7 +235,7 @@ void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::acceleration
     vec3* acc
 ) const
 {
-    accelerations(images_.withImages(v, fluid_.nFluid, xAll_), true, acc);
+    accelerations(images_.withImages(v, fluid_.nFluid, p_.xAll), true, acc);
 }
 
 
@@ -250,15 +252,15 @@ void Foam::slurry::implicitViscousTerm<Kernel, Viscous>::addWallLoads
     const std::size_t nFA = fluid_.nFluidAll;
     for (std::size_t a = 0; a < nF; ++a)
     {
-        const std::size_t kF = list_.begin(a) + nFluidPairs_[a];
-        const std::size_t kW = kF + nWallPairs_[a];
+        const std::size_t kF = list_.begin(a) + p_.nFluidPairs[a];
+        const std::size_t kW = kF + p_.nWallPairs[a];
         for (std::size_t k = kF; k < kW; ++k)
         {
-            const std::uint32_t b = b_[k];
+            const std::uint32_t b = p_.b[k];
             const int wi = dummies_.wall[b - nFA];
             wallLoad& L = loads[wi];
             const vec3 fV =
-                -fluid_.m[a]*s_[k]*project(r_[k], beta_[k]*v[a] + g_[k]);
+                -fluid_.m[a]*p_.s[k]*project(p_.r[k], p_.beta[k]*v[a] + p_.g[k]);
             const vec3 arm = fluid_.x[b] - fields.centres[wi];
             L.forceViscous += fV;
             L.torqueViscous += arm.cross(fV);

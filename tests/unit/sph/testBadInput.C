@@ -277,3 +277,80 @@ TEST(sphBadInput, misspeltEntryListsTheValidOnes)
 
 
 // ************************************************************************* //
+
+
+// 'viscousIntegration implicit' and its sub-dictionary implicitCoeffs
+TEST(sphBadInput, implicitCoeffsNonPositiveTolerance)
+{
+    REQUIRE_SOLVER();
+    const runResult r = checkInput
+    (
+        "implicitTolerance",
+        goodProperties + "viscousIntegration implicit;\n"
+        "implicitCoeffs { tolerance 0; }\n"
+    );
+    expectStop(r, {"'tolerance'", "sphProperties", "implicitCoeffs"});
+}
+
+
+TEST(sphBadInput, implicitCoeffsNonPositiveIterations)
+{
+    REQUIRE_SOLVER();
+    for (const std::string key : {"maxIterations", "picardIterations"})
+    {
+        const runResult r = checkInput
+        (
+            "implicit" + key,
+            goodProperties + "viscousIntegration implicit;\n"
+            "implicitCoeffs { " + key + " 0; }\n"
+        );
+        expectStop(r, {"'" + key + "'", "sphProperties", "implicitCoeffs"});
+    }
+}
+
+
+TEST(sphBadInput, implicitCoeffsUnknownEntryListsTheValidOnes)
+{
+    REQUIRE_SOLVER();
+    const runResult r = checkInput
+    (
+        "implicitUnknown",
+        goodProperties + "viscousIntegration implicit;\n"
+        "implicitCoeffs { tolerence 1e-6; }\n"
+    );
+    expectStop
+    (
+        r,
+        {
+            "'tolerence'", "implicitCoeffs", "tolerance", "maxIterations",
+            "picardIterations"
+        }
+    );
+}
+
+
+TEST(sphBadInput, implicitCoeffsWithExplicitIntegration)
+{
+    REQUIRE_SOLVER();
+    const runResult r = checkInput
+    (
+        "implicitCoeffsExplicit",
+        goodProperties + "implicitCoeffs { tolerance 1e-6; }\n"
+    );
+    expectStop(r, {"'implicitCoeffs'", "viscousIntegration implicit"});
+}
+
+
+TEST(sphBadInput, unknownViscousIntegrationListsTheValidOnes)
+{
+    REQUIRE_SOLVER();
+    const runResult r = checkInput
+    (
+        "viscousIntegration",
+        goodProperties + "viscousIntegration crankNicolson;\n"
+    );
+    expectStop
+    (
+        r, {"'viscousIntegration'", "crankNicolson", "explicit", "implicit"}
+    );
+}
