@@ -23,6 +23,7 @@ void Foam::slurry::particleModels::sph::saveState
         // The speed of sound that follows the run's flow scales
         const std::string key = set_.name() + ".sph.flowScale.";
         s[key + "c0"] = settings_.eos.c0;
+        s[key + "pBackground"] = settings_.eos.pBackground;
         s[key + "velocity"] = flowScaleApplied_.velocity;
         s[key + "length"] = flowScaleApplied_.length;
         s[key + "mach"] = flowScaleApplied_.mach;
@@ -43,6 +44,7 @@ void Foam::slurry::particleModels::sph::restoreState
     if (s.count(key + "c0"))
     {
         settings_.eos.c0 = s.at(key + "c0");
+        settings_.eos.pBackground = s.at(key + "pBackground");
         flowScaleApplied_.velocity = s.at(key + "velocity");
         flowScaleApplied_.length = s.at(key + "length");
         flowScaleApplied_.mach = s.at(key + "mach");

@@ -7,10 +7,11 @@ Description
     c0 from flowSoundSpeed.H with the liquid's viscosity at the flow's
     shear rate V/L (times the mean relative viscosity of a suspension),
     applied at the start of the first step after the scales change.  The
-    density of every particle is then mapped through the two equations of
-    state, rho' = rho_EOS'(p_EOS(rho)), so that the pressure field, and the
-    forces, are continuous across the change (coupled: the liquid's own
-    density, eps times it kept superficial).  The time step of that step
+    background pressure keeps its ratio to B = rho0 c0^2/gamma, and the
+    density of every particle is mapped through the two equations of
+    state, rho' = rho_EOS'(p_EOS(rho) - pB + pB'), so that the gauge
+    pressure field, and the forces, are continuous across the change
+    (coupled: the liquid's own density, eps times it kept superficial).  The time step of that step
     already takes the larger of the two speeds.  c0 and the scales it was
     set for are in the checkpoint: a restart continues with both and maps
     nothing.
@@ -102,9 +103,13 @@ void Foam::slurry::particleModels::sph::followFlowScale()
         return;
     }
 
-    // The densities of the same pressures under the new equation of state
+    // The background pressure keeps its ratio to B = rho0 c0^2/gamma (a
+    // numerical device of the scale of B: a fixed one would swamp the
+    // smaller B of a slower flow); the densities of the same gauge
+    // pressures p - pBackground under the new equation of state
     const taitEquation old = settings_.eos;
     settings_.eos.c0 = c0;
+    settings_.eos.pBackground = old.pBackground*sqr(c0/old.c0);
     const taitEquation& eos = settings_.eos;
     const std::size_t n = set_.size();
     double* rho = set_.get<double>("density").begin();
@@ -112,11 +117,13 @@ void Foam::slurry::particleModels::sph::followFlowScale()
     for (std::size_t i = 0; i < n; ++i)
     {
         const double e = eps ? eps[i] : 1.0;
-        rho[i] = e*eos.density(old.pressure(rho[i]/e));
+        const double gauge = old.pressure(rho[i]/e) - old.pBackground;
+        rho[i] = e*eos.density(gauge + eos.pBackground);
     }
 
     Info<< "sph (" << set_.name().c_str() << "): speed of sound " << c0
-        << " m/s at t = " << time_ << " (was " << old.c0 << "; Mach "
+        << " m/s, background pressure " << eos.pBackground << " Pa at t = "
+        << time_ << " (was " << old.c0 << "; Mach "
         << s.mach << " of " << s.velocity << " m/s across " << s.length
         << " m, " << why.c_str() << ")" << endl;
 }
