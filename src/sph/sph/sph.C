@@ -290,14 +290,7 @@ Foam::slurry::particleModels::sph::sph
 
 Foam::slurry::particleModels::sph::~sph()
 {
-    if (nSolves_ > 0)
-    {
-        Info<< "sph (" << set_.name().c_str() << "): implicit viscosity, "
-            << nSolves_ << " solves, " << nSolveIterations_
-            << " conjugate-gradient iterations ("
-            << double(nSolveIterations_)/nSolves_ << " per solve); per step"
-            << " in postProcessing/viscousSolver" << endl;
-    }
+    reportViscousSolves();
     if (debug && search_)
     {
         const verletList& list = search_->list();
@@ -373,33 +366,6 @@ void Foam::slurry::particleModels::sph::start()
         // and for the first step (derivatives come from the checkpoint)
         placeWalls(time_);
     }
-}
-
-
-Foam::scalar Foam::slurry::particleModels::sph::viscousTimeStep() const
-{
-    // (coupled: the viscous term divides by the superficial density
-    // eps rho, so the liquid diffuses momentum at mu/(eps rho))
-    const std::size_t n = set_.size();
-    const double* mu = set_.get<double>("viscosity").begin();
-    const double* eps = fluidFraction();
-    double muMax = 0;
-    #pragma omp parallel for reduction(max:muMax) schedule(static) if(n >= parallelThreshold)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        muMax = std::max(muMax, eps ? mu[i]/eps[i] : mu[i]);
-    }
-    if (!(muMax > 0))
-    {
-        return VGREAT;
-    }
-    // The viscous operator's slowest-decaying mode sets the step
-    const scalar modeFactor =
-        settings_.viscous == viscousForm::morris
-      ? viscousTerms::morris::modeFactor
-      : viscousTerms::monaghanCleary::modeFactor;
-    const scalar h = settings_.h;
-    return settings_.viscousNumber*settings_.eos.rho0*h*h/(modeFactor*muMax);
 }
 
 

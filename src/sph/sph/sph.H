@@ -446,6 +446,9 @@ private:
         //- The viscous time-step limit (explicit integration)
         scalar viscousTimeStep() const;
 
+        //- The run's count of implicit solves and iterations, to the log
+        void reportViscousSolves() const;
+
         //- The speed of sound for the flow scales s (sphSoundSpeed.C),
         //  and which bound sets it
         scalar flowSoundSpeedOf(const flowScale::value& s, std::string& why) const;
