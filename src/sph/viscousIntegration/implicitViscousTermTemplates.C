@@ -92,40 +92,17 @@ Foam::slurry::implicitViscousTerm<Kernel, Viscous>::implicitViscousTerm
         // images, then dummies), then the dummies, both within 2h
         std::size_t k = k0;
         std::size_t q = k0;
-        for (; k < k1 && list[k] < nFA; ++k)
-        {
-            const std::uint32_t b = list[k];
-            const vec3 d = separation(xA, fluid.x[b]);
-            const double r2 = d.squaredNorm();
-            if (r2 >= c.rc2)
-            {
-                continue;
-            }
-            const double F = K.F(std::sqrt(r2));
-            p_.b[q] = b;
-            p_.s[q] =
-                (Viscous::projected ? F : 1.0)
-               *Viscous::coefficient
-                (
-                    c.xi, muA, mu[b], mr[b], invRhoA, F, 1.0, r2, c.eta2
-                );
-            p_.r[q] = d;
-            ++q;
-        }
-        p_.nFluidPairs[a] = std::uint32_t(q - k0);
 
-        for (; k < k1; ++k)
+        // Pair q with neighbour b of viscosity muB, if within the support
+        auto addPair = [&](const std::uint32_t b, const double muB) -> bool
         {
-            const std::uint32_t b = list[k];
             const vec3 d = separation(xA, fluid.x[b]);
             const double r2 = d.squaredNorm();
             if (r2 >= c.rc2)
             {
-                continue;
+                return false;
             }
             const double F = K.F(std::sqrt(r2));
-            const std::size_t w = b - nFA;
-            const double muB = muWall ? muWall[W.wall[w]*nF + a] : muA;
             p_.b[q] = b;
             p_.s[q] =
                 (Viscous::projected ? F : 1.0)
@@ -134,6 +111,25 @@ Foam::slurry::implicitViscousTerm<Kernel, Viscous>::implicitViscousTerm
                     c.xi, muA, muB, mr[b], invRhoA, F, 1.0, r2, c.eta2
                 );
             p_.r[q] = d;
+            return true;
+        };
+
+        for (; k < k1 && list[k] < nFA; ++k)
+        {
+            const std::uint32_t b = list[k];
+            q += addPair(b, mu[b]);
+        }
+        p_.nFluidPairs[a] = std::uint32_t(q - k0);
+
+        for (; k < k1; ++k)
+        {
+            const std::uint32_t b = list[k];
+            const std::size_t w = b - nFA;
+            const double muB = muWall ? muWall[W.wall[w]*nF + a] : muA;
+            if (!addPair(b, muB))
+            {
+                continue;
+            }
             if (c.morrisWall)
             {
                 // v_ab = beta (v_a - v_wa) + (v_wa - v_w)
