@@ -49,6 +49,8 @@ Usage
 #include "dragModel.H"
 #include "relativeViscosityModel.H"
 #include "functionObject.H"
+#include "duplicateEntries.H"
+#include "incompleteTimes.H"
 
 using namespace Foam;
 
@@ -105,6 +107,12 @@ int main(int argc, char *argv[])
     }
 
     #include "setRootCase.H"
+
+    // A keyword given twice in a dictionary of the case is an error
+    slurry::input::refuseDuplicateEntriesInCase(args.path());
+
+    // A restart from the latest time starts from the newest complete one
+    slurry::incompleteTimes::setAside(args.path());
 
     // A NaN must reach the stability check, which writes the last good
     // state and says where the run failed, rather than trap mid-sweep

@@ -5,6 +5,9 @@
 #include "hdf5Checkpoint.H"
 #include "OSspecific.H"
 #include "error.H"
+#include "atomicOutput.H"
+
+#include <algorithm>
 
 #include <hdf5.h>
 
@@ -16,7 +19,12 @@ namespace
 {
 
 const char* const formatName = "slurryFoam particle checkpoint";
-const std::int64_t formatVersion = 1;
+
+//- Version 2: datasets chunked with Fletcher-32 checksums, metadata in
+//  HDF5's 1.8 format (checksummed object headers); version 1 (the same
+//  layout, unchecksummed) is still read
+const std::int64_t formatVersion = 2;
+const std::int64_t oldestVersion = 1;
 
 
 // * * * * * * * * * * * * * * * Local Helpers * * * * * * * * * * * * * * //
@@ -156,12 +164,14 @@ void Foam::slurry::hdf5Checkpoint::write
 {
     quietHdf5 quiet;
     mkDir(file.path());
-    const fileName tmp(file + ".tmp");
+    const fileName tmp(atomicOutput::temporary(file));
 
     {
+        handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+        H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
         handle f
         (
-            H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+            H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
             H5Fclose
         );
         if (f < 0)
@@ -222,12 +232,25 @@ void Foam::slurry::hdf5Checkpoint::write
                   ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
 
                 handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
+
+                // Chunks of up to 64 k rows, each with a Fletcher-32
+                // checksum that a read verifies
+                handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+                if (set->size())
+                {
+                    const hsize_t chunk[2] =
+                    {
+                        std::min(dims[0], hsize_t(65536)), dims[1]
+                    };
+                    H5Pset_chunk(dcpl, rank, chunk);
+                    H5Pset_fletcher32(dcpl);
+                }
                 handle d
                 (
                     H5Dcreate2
                     (
                         g, field->name().c_str(), type, space,
-                        H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT
+                        H5P_DEFAULT, dcpl, H5P_DEFAULT
                     ),
                     H5Dclose
                 );
@@ -285,7 +308,10 @@ Foam::slurry::hdf5Checkpoint::runState Foam::slurry::hdf5Checkpoint::read
     {
         fail(file, "not an HDF5 file (corrupt or truncated?)");
     }
-    handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    // Closing the file closes whatever a failed read left open
+    handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+    handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl), H5Fclose);
     if (f < 0)
     {
         fail(file, "cannot be opened as HDF5 (corrupt or truncated?)");
@@ -297,13 +323,18 @@ Foam::slurry::hdf5Checkpoint::runState Foam::slurry::hdf5Checkpoint::read
     {
         fail(file, "not a slurryFoam checkpoint (no 'format' attribute)");
     }
-    if (!readAttr(f, "version", version) || version != formatVersion)
+    if
+    (
+        !readAttr(f, "version", version)
+     || version < oldestVersion || version > formatVersion
+    )
     {
         fail
         (
             file,
             "checkpoint version " + std::to_string(version)
-          + ", this build reads version " + std::to_string(formatVersion)
+          + ", this build reads versions " + std::to_string(oldestVersion)
+          + " to " + std::to_string(formatVersion)
         );
     }
 
@@ -434,7 +465,8 @@ Foam::slurry::hdf5Checkpoint::runState Foam::slurry::hdf5Checkpoint::read
                 (
                     file,
                     "cannot read dataset " + setName + "/" + fieldName
-                  + " (corrupt or truncated?)"
+                  + " (its checksum does not match, or the file is"
+                    " truncated: the file is corrupt)"
                 );
             }
         }

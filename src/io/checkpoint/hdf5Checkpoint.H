@@ -19,6 +19,10 @@ Description
         /<set>/<field>@flags   (attribute 'flags' on each dataset)
     \endverbatim
     Every field with the restart flag is written, full double precision.
+    Datasets are chunked with a Fletcher-32 checksum per chunk, and the
+    metadata is in HDF5's 1.8 object format, whose headers carry
+    checksums: a flipped bit anywhere is found on reading (format version
+    2; version 1 files, without checksums, are still read).
 
     Writing goes to a temporary file that is renamed at the end, so a
     crash while writing never leaves a half-written checkpoint behind.

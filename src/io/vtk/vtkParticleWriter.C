@@ -8,6 +8,11 @@
 #include "foamVtkOutput.H"
 #include "OSspecific.H"
 #include "error.H"
+#include "OFstream.H"
+#include "atomicOutput.H"
+
+#include <cstdlib>
+#include <sstream>
 
 #include <fstream>
 
@@ -82,14 +87,42 @@ Foam::slurry::vtkParticleWriter::vtkParticleWriter
 (
     const fileName& caseDir,
     const word& setName,
-    const scalar startTime
+    const label startIndex
 )
 :
     dir_(caseDir/"VTK"),
     setName_(setName),
     series_()
 {
-    series_.load(seriesFile(), true, startTime);
+    atomicOutput::removeStale(dir_);
+
+    // <setName>_<index>.vtp, index < startIndex
+    const std::string stem = setName_ + "_";
+    for (const fileName& f : readDir(dir_, fileName::FILE))
+    {
+        const std::string& s = f;
+        if
+        (
+            s.size() <= stem.size() + 4
+         || s.compare(0, stem.size(), stem) != 0
+         || s.compare(s.size() - 4, 4, ".vtp") != 0
+        )
+        {
+            continue;
+        }
+        const std::string digits =
+            s.substr(stem.size(), s.size() - stem.size() - 4);
+        if (digits.find_first_not_of("0123456789") != std::string::npos)
+        {
+            continue;
+        }
+        scalar time = 0;
+        if (std::stoll(digits) < startIndex && readTime(dir_/f, time))
+        {
+            series_.append(time, f);
+        }
+    }
+    series_.sort();
 }
 
 
@@ -109,17 +142,54 @@ Foam::fileName Foam::slurry::vtkParticleWriter::write
 )
 {
     const word file = setName_ + "_" + Foam::name(timeIndex) + ".vtp";
+    std::ostringstream timeText;
+    timeText.precision(15);
+    timeText << time;
     writeFile
     (
         dir_/file,
         set,
         time,
-        "set='" + setName_ + "' time='" + Foam::name(time)
+        "set='" + setName_ + "' time='" + timeText.str()
       + "' index='" + Foam::name(timeIndex) + "'"
     );
     series_.append(time, file);
-    series_.write(seriesFile());
+
+    const fileName tmp = atomicOutput::temporary(seriesFile());
+    {
+        OFstream os(tmp);
+        series_.print(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << tmp << " (disk full?)" << nl
+                << exit(FatalError);
+        }
+    }
+    atomicOutput::commit(tmp, seriesFile());
     return dir_/file;
+}
+
+
+bool Foam::slurry::vtkParticleWriter::readTime
+(
+    const fileName& file,
+    scalar& time
+)
+{
+    std::ifstream is(file, std::ios::binary);
+    std::string header(1024, '\0');
+    is.read(&header[0], header.size());
+    header.resize(is.gcount());
+    const std::size_t at = header.find("time='");
+    if (at == std::string::npos)
+    {
+        return false;
+    }
+    char* end = nullptr;
+    const char* begin = header.c_str() + at + 6;
+    time = std::strtod(begin, &end);
+    return end != begin && *end == '\'';
 }
 
 
@@ -132,11 +202,12 @@ void Foam::slurry::vtkParticleWriter::writeFile
 )
 {
     mkDir(file.path());
-    std::ofstream os(file, std::ios::binary);
+    const fileName tmp = atomicOutput::temporary(file);
+    std::ofstream os(tmp, std::ios::binary);
     if (!os.good())
     {
         FatalErrorInFunction
-            << "Cannot open " << file << " for writing" << exit(FatalError);
+            << "Cannot open " << tmp << " for writing" << exit(FatalError);
     }
 
     autoPtr<vtk::formatter> fmtPtr =
@@ -228,11 +299,13 @@ void Foam::slurry::vtkParticleWriter::writeFile
     fmt.endAppendedData();
     fmt.endVTKFile();
 
+    os.close();
     if (!os.good())
     {
         FatalErrorInFunction
-            << "Error writing " << file << exit(FatalError);
+            << "Error writing " << tmp << " (disk full?)" << exit(FatalError);
     }
+    atomicOutput::commit(tmp, file);
 }
 
 

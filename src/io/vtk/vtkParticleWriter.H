@@ -20,8 +20,13 @@ Description
     floats) and integer arrays Int32 (OpenFOAM's label); the HDF5
     checkpoint, not the VTK file, carries the full double precision.
 
-    A restart drops series entries at or after the start time, which is
-    then written again, so the series never shows a stale future.
+    The series is rebuilt from the .vtp files present, not read back: on
+    a restart it lists every file of the set with a step index below the
+    start step (times from each file's header), so a series file lost or
+    emptied by a killed run is recovered and a stale future is never
+    shown.  Every .vtp file and every new version of the series is
+    written under a temporary name and renamed into place (atomicOutput),
+    so a kill leaves the previous complete version.
 
 SourceFiles
     vtkParticleWriter.C
@@ -62,13 +67,13 @@ public:
 
     // Constructors
 
-        //- Writer for set setName in caseDir/VTK; entries of an existing
-        //  series at or after startTime are dropped
+        //- Writer for set setName in caseDir/VTK, whose series starts with
+        //  the files <setName>_<index>.vtp present with index < startIndex
         vtkParticleWriter
         (
             const fileName& caseDir,
             const word& setName,
-            const scalar startTime
+            const label startIndex
         );
 
 
@@ -76,6 +81,10 @@ public:
 
         //- Path of the series file
         fileName seriesFile() const;
+
+        //- The time in the header comment of a .vtp file written by
+        //  write() (false if the file has none)
+        static bool readTime(const fileName& file, scalar& time);
 
         //- Write the set at a time; returns the .vtp file written
         fileName write

@@ -256,6 +256,7 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
     }
     readCoupling();
     loadState();
+    checkRunControls();
     checkInitialState();
     // The function objects of system/controlDict (the viscometer's speed
     // schedule, ...) see the loaded state
@@ -278,7 +279,10 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
         lastGood_.push_back(*s);
         writers_.append
         (
-            new vtkParticleWriter(runTime_.path(), s->name(), runTime_.value())
+            new vtkParticleWriter
+            (
+                runTime_.path(), s->name(), runTime_.timeIndex()
+            )
         );
     }
 
@@ -395,17 +399,11 @@ void Foam::slurry::sphDemSolver::write()
             sets.push_back(s);
         }
     }
-    writeCheckpoint
-    (
-        runTime_.timePath()/hdf5Checkpoint::fileName_,
-        sets,
-        currentState()
-    );
+    writeTimeDirectory(runTime_.timeName(), sets, currentState());
     for (label s = 0; s < nSets(); ++s)
     {
         writers_[s].write(*sets_[s], runTime_.value(), runTime_.timeIndex());
     }
-    runTime_.write();
 
     writeSeconds_ += secondsSince(t0);
 

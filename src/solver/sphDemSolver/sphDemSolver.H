@@ -180,6 +180,10 @@ class sphDemSolver
         //- sphDemProperties' controls and controlDict's time-step entries
         void readControls();
 
+        //- Stop on run controls of controlDict that would hang the run,
+        //  take no step or write nothing (sphDemSolverRunControls.C)
+        void checkRunControls() const;
+
         void readSets();
 
         //- The coupling of constant/couplingProperties, if any, told to
@@ -214,9 +218,11 @@ class sphDemSolver
 
         hdf5Checkpoint::runState currentState() const;
 
-        void writeCheckpoint
+        //- Write <case>/<timeName> (particles.h5 and uniform/time) under
+        //  a temporary name and rename it into place when complete
+        void writeTimeDirectory
         (
-            const fileName& file,
+            const word& timeName,
             const std::vector<const particleSet*>& sets,
             const hdf5Checkpoint::runState& state
         ) const;

@@ -5,6 +5,9 @@
 #include "sphDemSolver.H"
 #include "inputChecks.H"
 #include "OSspecific.H"
+#include "atomicOutput.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -100,6 +103,21 @@ void Foam::slurry::sphDemSolver::loadState()
         }
     }
 
+    // The stored time must be the directory's (a checkpoint copied into
+    // another time directory would silently restart at the wrong time)
+    const scalar dirTime = runTime_.value();
+    const scalar tolerance =
+        max(0.5*state.deltaT, 1e-9*max(mag(dirTime), scalar(1)));
+    if (!(mag(state.time - dirTime) <= tolerance))
+    {
+        FatalErrorInFunction
+            << "Checkpoint " << startFile_ << " holds the state at t = "
+            << state.time << " (step " << state.timeIndex << "), but lies in"
+            << " the time directory " << runTime_.timeName() << nl
+            << "Put it in the directory of its own time, or start from a"
+            << " time whose checkpoint it is." << nl << exit(FatalError);
+    }
+
     // Exact time and step index (the directory name is rounded)
     runTime_.setTime(state.time, label(state.timeIndex));
     if (adjustTimeStep_ && state.deltaT > 0)
@@ -118,15 +136,15 @@ void Foam::slurry::sphDemSolver::loadState()
 
 void Foam::slurry::sphDemSolver::failUnstable(const std::string& why)
 {
-    const fileName dir =
-        runTime_.path()/runTime_.timeName(lastGoodState_.time);
+    const word timeName = runTime_.timeName(lastGoodState_.time);
+    const fileName dir = runTime_.path()/timeName;
 
     std::vector<const particleSet*> sets;
     for (const particleSet& s : lastGood_)
     {
         sets.push_back(&s);
     }
-    writeCheckpoint(dir/hdf5Checkpoint::fileName_, sets, lastGoodState_);
+    writeTimeDirectory(timeName, sets, lastGoodState_);
     for (label s = 0; s < nSets(); ++s)
     {
         writers_[s].write
@@ -168,14 +186,56 @@ Foam::slurry::sphDemSolver::currentState() const
 }
 
 
-void Foam::slurry::sphDemSolver::writeCheckpoint
+void Foam::slurry::sphDemSolver::writeTimeDirectory
 (
-    const fileName& file,
+    const word& timeName,
     const std::vector<const particleSet*>& sets,
     const hdf5Checkpoint::runState& state
 ) const
 {
-    hdf5Checkpoint::write(file, sets, state);
+    // Written complete under a temporary name, then renamed: a kill or a
+    // full disk leaves the previous time directories as they were
+    const fileName dir = runTime_.path()/timeName;
+    const fileName staging = atomicOutput::temporary(dir);
+    rmDir(staging, true);
+    hdf5Checkpoint::write(staging/hdf5Checkpoint::fileName_, sets, state);
+
+    // OpenFOAM's uniform/time, as Time::writeTimeDict writes it (but
+    // into the temporary directory: regIOobject::write would redirect
+    // it to the time directory)
+    IOdictionary timeDict
+    (
+        IOobject
+        (
+            "time",
+            timeName,
+            "uniform",
+            runTime_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    timeDict.add("value", Time::timeName(state.time, 15));
+    timeDict.add("name", string(timeName));
+    timeDict.add("index", label(state.timeIndex));
+    timeDict.add("deltaT", state.deltaT);
+    timeDict.add("deltaT0", state.deltaT0);
+    mkDir(staging/"uniform");
+    {
+        OFstream os(staging/"uniform"/"time");
+        timeDict.writeHeader(os);
+        timeDict.dictionary::write(os, false);
+        IOobject::writeEndDivider(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << os.name() << " (disk full?)" << nl
+                << exit(FatalError);
+        }
+    }
+
+    atomicOutput::commit(staging, dir);
 }
 
 // ************************************************************************* //

@@ -169,6 +169,98 @@ TEST(hdf5Checkpoint, truncatedFileNamesTheFile)
 }
 
 
+TEST(hdf5Checkpoint, flippedBitsAreFoundNotRead)
+{
+    // One flipped exponent byte in a stored velocity (1e-7 m/s becomes
+    // about 1e38 m/s) must be refused, not restarted from; and a flipped
+    // byte anywhere in the file must either be refused with the file
+    // named or leave every value read exactly as written
+    const fileName dir = slurryTest::scratchDir("checkpointBitFlip");
+    const fileName file = dir/"particles.h5";
+    particleSet s = makeSet("fluid", 300, 5);
+    hdf5Checkpoint::runState state;
+    state.time = 0.25;
+    state.timeIndex = 250;
+    state.deltaT = 1e-3;
+    hdf5Checkpoint::write(file, {&s}, state);
+
+    std::ifstream in(file, std::ios::binary);
+    const std::string clean((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+
+    auto readsBack = [&](const std::string& bytes, std::string& msg)
+    {
+        {
+            std::ofstream out(file, std::ios::binary | std::ios::trunc);
+            out.write(bytes.data(), std::streamsize(bytes.size()));
+        }
+        msg.clear();
+        particleSet r("fluid");
+        r.add<double>("density", outputAndRestart, 0);
+        r.add<std::int64_t>("type", outputAndRestart, 0);
+        std::vector<hdf5Checkpoint::setReport> reports;
+        hdf5Checkpoint::runState got;
+        try
+        {
+            got = hdf5Checkpoint::read(file, {&r}, reports);
+        }
+        catch (const Foam::error& e)
+        {
+            msg = std::string(e.message()) + " | " + e.what();
+            return false;
+        }
+        bool same =
+            r.size() == s.size() && got.time == state.time
+         && got.timeIndex == state.timeIndex && got.deltaT == state.deltaT;
+        for (std::size_t i = 0; same && i < s.size(); ++i)
+        {
+            same =
+                r.position()[i] == s.position()[i]
+             && r.velocity()[i] == s.velocity()[i]
+             && r.id()[i] == s.id()[i]
+             && r.get<double>("density")[i] == s.get<double>("density")[i]
+             && r.get<std::int64_t>("type")[i] == s.get<std::int64_t>("type")[i];
+        }
+        EXPECT_TRUE(same) << "a corrupted file was read as valid data";
+        return same;
+    };
+
+    // The exponent byte of one velocity component
+    const double v = s.velocity()[17][1];
+    const std::size_t at =
+        clean.find(std::string(reinterpret_cast<const char*>(&v), sizeof v));
+    ASSERT_NE(at, std::string::npos);
+    std::string flipped = clean;
+    flipped[at + 7] = char(flipped[at + 7] ^ 0x08);
+    std::string msg;
+    EXPECT_FALSE(readsBack(flipped, msg));
+    EXPECT_NE(msg.find("particles.h5"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("checksum"), std::string::npos) << msg;
+
+    // A byte in every 13 over the whole file
+    label refused = 0;
+    for (std::size_t b = 0; b < clean.size(); b += 13)
+    {
+        std::string bad = clean;
+        bad[b] = char(bad[b] ^ 0x10);
+        if (!readsBack(bad, msg))
+        {
+            if (msg.empty())
+            {
+                ADD_FAILURE() << "byte " << b << " of " << clean.size()
+                    << " was read as other data: "
+                    << clean.substr(b > 24 ? b - 24 : 0, 48);
+                continue;
+            }
+            ++refused;
+            EXPECT_NE(msg.find("particles.h5"), std::string::npos)
+                << "byte " << b << ": " << msg;
+        }
+    }
+    EXPECT_GT(refused, 0);
+}
+
+
 TEST(hdf5Checkpoint, missingFile)
 {
     particleSet r("fluid");

@@ -83,12 +83,52 @@ TEST(vtkParticleWriter, restartDropsLaterSeriesEntries)
             w.write(s, 0.1*k, k);
         }
     }
-    vtkParticleWriter restarted(dir, "fluid", 0.2);
+    vtkParticleWriter restarted(dir, "fluid", 2);
     restarted.write(s, 0.2, 2);
     const std::string series = readAll(restarted.seriesFile());
     EXPECT_NE(series.find("fluid_1.vtp"), std::string::npos) << series;
     EXPECT_NE(series.find("fluid_2.vtp"), std::string::npos) << series;
     EXPECT_EQ(series.find("fluid_3.vtp"), std::string::npos) << series;
+}
+
+
+TEST(vtkParticleWriter, restartRebuildsALostSeriesFromTheFiles)
+{
+    // A run killed while rewriting its series (or a series emptied by a
+    // full disk): the restart lists every file written before the start
+    // step, with the times in their headers, and no other set's files
+    const fileName dir = slurryTest::scratchDir("vtkSeriesLost");
+    particleSet s("fluid", 2);
+    particleSet other("fluidB", 1);
+    {
+        vtkParticleWriter w(dir, "fluid", 0);
+        vtkParticleWriter wb(dir, "fluidB", 0);
+        for (label k = 0; k <= 3; ++k)
+        {
+            w.write(s, 0.125*k, 10*k);
+            wb.write(other, 0.125*k, 10*k);
+        }
+    }
+    {
+        std::ofstream truncated(dir/"VTK"/"fluid.vtp.series");
+    }
+    std::ofstream(dir/"VTK"/".fluid_40.vtp.writing") << "partial";
+
+    vtkParticleWriter restarted(dir, "fluid", 30);
+    restarted.write(s, 0.375, 30);
+    const std::string series = readAll(restarted.seriesFile());
+    for (const char* f : {"fluid_0.vtp", "fluid_10.vtp", "fluid_20.vtp", "fluid_30.vtp"})
+    {
+        EXPECT_NE(series.find(std::string("\"") + f), std::string::npos)
+            << f << " missing from " << series;
+    }
+    EXPECT_NE(series.find("0.125"), std::string::npos) << series;
+    EXPECT_EQ(series.find("fluidB"), std::string::npos) << series;
+    EXPECT_FALSE(isFile(dir/"VTK"/".fluid_40.vtp.writing"));
+
+    scalar t = -1;
+    ASSERT_TRUE(vtkParticleWriter::readTime(dir/"VTK"/"fluid_20.vtp", t));
+    EXPECT_EQ(t, 0.25);
 }
 
 // ************************************************************************* //

@@ -121,6 +121,7 @@ See also
 #include "flowCurveSettings.H"
 #include "viscometerSpec.H"
 #include "flowCurveOutput.H"
+#include "duplicateEntries.H"
 
 using namespace Foam;
 using namespace Foam::slurry::viscometer;
@@ -145,6 +146,9 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // A keyword given twice in a dictionary of the case is an error
+    slurry::input::refuseDuplicateEntriesInCase(args.path());
 
     const fileName casePath = args.path();
 

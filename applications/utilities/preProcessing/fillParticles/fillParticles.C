@@ -83,6 +83,7 @@ See also
 #include "IOdictionary.H"
 #include "fillDomain.H"
 #include "particleFill.H"
+#include "duplicateEntries.H"
 
 using namespace Foam;
 
@@ -98,6 +99,9 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+
+    // A keyword given twice in a dictionary of the case is an error
+    slurry::input::refuseDuplicateEntriesInCase(args.path());
     #include "createTime.H"
 
     IOdictionary fillDict

@@ -122,6 +122,7 @@ See also
 #include "Time.H"
 #include "IOdictionary.H"
 #include "viscometerGeometry.H"
+#include "duplicateEntries.H"
 
 using namespace Foam;
 
@@ -137,6 +138,9 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+
+    // A keyword given twice in a dictionary of the case is an error
+    slurry::input::refuseDuplicateEntriesInCase(args.path());
     #include "createTime.H"
 
     IOdictionary dict

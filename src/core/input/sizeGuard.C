@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: coupled SPH-DEM for mineral slurries    | GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "sizeGuard.H"
+#include "error.H"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A byte count as text with its unit (kB ... TB)
+std::string bytesText(const double b)
+{
+    const char* unit[] = {"B", "kB", "MB", "GB", "TB", "PB"};
+    double v = b;
+    int u = 0;
+    while (v >= 1000 && u < 5)
+    {
+        v /= 1000;
+        ++u;
+    }
+    std::ostringstream os;
+    os.precision(3);
+    os << v << ' ' << unit[u];
+    return os.str();
+}
+
+
+//- Why count items of bytesEach cannot be held, or empty if they can
+std::string tooLarge
+(
+    const double count,
+    const double bytesEach,
+    const double maxCount
+)
+{
+    std::ostringstream os;
+    os.precision(3);
+    if (!std::isfinite(count) || count > maxCount)
+    {
+        os << "gives " << count << " items, more than the " << maxCount
+           << " an index of this build can hold";
+        return os.str();
+    }
+    const double need = count*bytesEach;
+    const double have = Foam::slurry::input::availableMemory();
+    if (have > 0 && need > have)
+    {
+        os << "gives " << count << " items needing at least "
+           << bytesText(need) << ", more than the " << bytesText(have)
+           << " of memory this machine has available";
+        return os.str();
+    }
+    return std::string();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+double Foam::slurry::input::availableMemory()
+{
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    double kB = 0;
+    std::string unit;
+    while (meminfo >> key >> kB >> unit)
+    {
+        if (key == "MemAvailable:")
+        {
+            return 1024*kB;
+        }
+    }
+    const long pages = sysconf(_SC_PHYS_PAGES);
+    const long pageSize = sysconf(_SC_PAGE_SIZE);
+    return (pages > 0 && pageSize > 0) ? double(pages)*double(pageSize) : 0;
+}
+
+
+void Foam::slurry::input::checkSize
+(
+    const dictionary& dict,
+    const word& key,
+    const double count,
+    const double bytesEach,
+    const char* what,
+    const double maxCount
+)
+{
+    const std::string why = tooLarge(count, bytesEach, maxCount);
+    if (!why.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " " << why.c_str() << " (" << what << ")." << nl
+            << "Choose a value that gives fewer " << what << "."
+            << nl << exit(FatalIOError);
+    }
+}
+
+
+void Foam::slurry::input::checkSize
+(
+    const std::string& source,
+    const double count,
+    const double bytesEach,
+    const char* what,
+    const double maxCount
+)
+{
+    const std::string why = tooLarge(count, bytesEach, maxCount);
+    if (!why.empty())
+    {
+        FatalErrorInFunction
+            << source.c_str() << " " << why.c_str() << " (" << what << ")."
+            << nl << exit(FatalError);
+    }
+}
+
+// ************************************************************************* //
