@@ -39,6 +39,7 @@ std::string tooLarge
 (
     const double count,
     const double bytesEach,
+    const char* what,
     const double maxCount
 )
 {
@@ -46,15 +47,15 @@ std::string tooLarge
     os.precision(3);
     if (!std::isfinite(count) || count > maxCount)
     {
-        os << "gives " << count << " items, more than the " << maxCount
-           << " an index of this build can hold";
+        os << "gives about " << count << " " << what << ", more than the "
+           << maxCount << " an index of this build can hold";
         return os.str();
     }
     const double need = count*bytesEach;
     const double have = Foam::slurry::input::availableMemory();
     if (have > 0 && need > have)
     {
-        os << "gives " << count << " items needing at least "
+        os << "gives about " << count << " " << what << ", needing at least "
            << bytesText(need) << ", more than the " << bytesText(have)
            << " of memory this machine has available";
         return os.str();
@@ -96,12 +97,12 @@ void Foam::slurry::input::checkSize
     const double maxCount
 )
 {
-    const std::string why = tooLarge(count, bytesEach, maxCount);
+    const std::string why = tooLarge(count, bytesEach, what, maxCount);
     if (!why.empty())
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << key << "' in dictionary " << dict.name()
-            << " " << why.c_str() << " (" << what << ")." << nl
+            << " " << why.c_str() << "." << nl
             << "Choose a value that gives fewer " << what << "."
             << nl << exit(FatalIOError);
     }
@@ -117,11 +118,11 @@ void Foam::slurry::input::checkSize
     const double maxCount
 )
 {
-    const std::string why = tooLarge(count, bytesEach, maxCount);
+    const std::string why = tooLarge(count, bytesEach, what, maxCount);
     if (!why.empty())
     {
         FatalErrorInFunction
-            << source.c_str() << " " << why.c_str() << " (" << what << ")."
+            << source.c_str() << " " << why.c_str() << "."
             << nl << exit(FatalError);
     }
 }

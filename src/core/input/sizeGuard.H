@@ -34,6 +34,11 @@ namespace slurry
 namespace input
 {
 
+//- A lower bound of the memory one particle takes in a run: position,
+//  velocity, id, mass and volume (88 bytes) and a model's fields, not
+//  counting neighbour lists
+constexpr double bytesPerParticle = 200;
+
 //- Bytes of memory available to a new process (0 when unknown)
 double availableMemory();
 

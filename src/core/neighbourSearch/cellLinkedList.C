@@ -3,6 +3,9 @@
 \*---------------------------------------------------------------------------*/
 
 #include "cellLinkedList.H"
+#include "sizeGuard.H"
+
+#include <sstream>
 
 #include <algorithm>
 #include <stdexcept>
@@ -141,6 +144,27 @@ Foam::slurry::cellLinkedList::cellLinkedList
         nCells_[a] = std::max<std::int64_t>(1, std::int64_t(L/cutoff));
         cellWidth_[a] = L/nCells_[a];
         fold_[a] = domain_.periodic(a) && nCells_[a] < 3;
+    }
+
+    // Refuse a grid the machine cannot hold (a cut-off far below the
+    // domain's size) before allocating it
+    double nCells = 1;
+    for (int a = 0; a < domain_.dimension(); ++a)
+    {
+        nCells *= std::max(1.0, domain_.length()[a]/cutoff);
+    }
+    const double bytesPerCell = 16;
+    const double available = input::availableMemory();
+    if (nCells > 2.0e9 || (available > 0 && nCells*bytesPerCell > available))
+    {
+        std::ostringstream os;
+        os.precision(3);
+        os  << "cells of " << cutoff << " m over the domain need about "
+            << nCells << " cells (" << nCells*bytesPerCell/1e9 << " GB), more"
+            << " than this machine holds (" << available/1e9 << " GB"
+            << " available): the cut-off, set by the particle spacing or"
+            << " size, is too small for the domain";
+        throw std::invalid_argument(os.str());
     }
 
     buildStencils();

@@ -4,6 +4,7 @@
 
 #include "annulusLattice.H"
 #include "inputChecks.H"
+#include "sizeGuard.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -127,6 +128,39 @@ void Foam::slurry::fillRegions::annulusLattice::fill
             << ": the gap must exceed "
             << (perRing ? word("zero") : "one spacing (" + name(dx) + ")")
             << nl << exit(FatalIOError);
+    }
+
+    // The particles the lattice will hold, before any is made
+    {
+        const scalar angle =
+            input::readInRangeOrDefault
+            (
+                region, "angle", SMALL, 360, 360, "sector angle [deg]"
+            )*constant::mathematical::pi/180;
+        const double rings =
+            region.found("rings")
+          ? double(input::readLabelAtLeast(region, "rings", 1, "number of rings"))
+          : std::max(1.0, (ro - ri)/(dx*std::sqrt(3.0)/2));
+        const double perRingEstimate =
+            perRing ? double(perRing) : std::max(1.0, angle*0.5*(ri + ro)/dx);
+        double layersEstimate = 1;
+        if (domain_.dimension == 3)
+        {
+            layersEstimate =
+                region.found("layers")
+              ? double(region.get<label>("layers"))
+              : std::max
+                (
+                    1.0,
+                    (region.get<scalar>("zMax") - region.get<scalar>("zMin"))
+                   /dx
+                );
+        }
+        input::checkSize
+        (
+            region, "spacing", rings*perRingEstimate*layersEstimate,
+            input::bytesPerParticle, "particles"
+        );
     }
 
     const zLayers layers = readLayers(region, domain_.dimension, c, dx);

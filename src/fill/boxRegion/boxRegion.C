@@ -4,6 +4,7 @@
 
 #include "boxRegion.H"
 #include "inputChecks.H"
+#include "sizeGuard.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -149,6 +150,16 @@ void Foam::slurry::fillRegions::boxRegion::fill
     const vector hi = input::readVector(region, "max", "corner [m]");
     const scalar dx =
         input::readPositive(region, "spacing", "lattice spacing [m]");
+    double count = 1;
+    for (direction a = 0; a < 3; ++a)
+    {
+        const scalar L = hi[a] - lo[a];
+        count *= (L > 0 ? L/dx : 1);
+    }
+    input::checkSize
+    (
+        region, "spacing", count, input::bytesPerParticle, "particles"
+    );
     const bool hexagonal =
         region.found("packing")
      && input::readChoice

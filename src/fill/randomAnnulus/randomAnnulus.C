@@ -5,6 +5,7 @@
 #include "randomAnnulus.H"
 #include "randomAnnulusPacking.H"
 #include "inputChecks.H"
+#include "sizeGuard.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -141,6 +142,10 @@ void Foam::slurry::fillRegions::randomAnnulus::fill
     const scalar minDistance = input::readPositive
     (
         region, "minDistance", "smallest centre distance [m]"
+    );
+    input::checkSize
+    (
+        region, "count", count, input::bytesPerParticle, "particles"
     );
     const label seed = region.getOrDefault<label>("seed", 1);
     const scalar angleDeg = input::readInRangeOrDefault

@@ -234,17 +234,7 @@ Foam::slurry::viscometerControl::viscometerControl
     relaxationLength_ = outerRadius_ - innerRadius_;
     rpm_ = spec.speeds;
 
-    input::checkEntries
-    (
-        dict_,
-        {
-            "scene", "innerRadius", "outerRadius", "length", "bottomGap",
-            "speeds", "rampTime", "resolution", "bobWall", "steadyState",
-            "solidsMassFraction", "solidsSet", "wallMaterial", "slabThickness",
-            "sectorAngle", "solidsArrangement", "solidsSeed",
-            "flowCurve", "speedOfSound", "mach", "warmStart"
-        }
-    );
+    input::checkEntries(dict_, viscometer::validEntries());
     readSoundSpeed();
     const dictionary& steady = input::subDict(dict_, "steadyState");
     input::checkEntries

@@ -152,6 +152,11 @@ void Foam::slurry::sphDemSolver::writeSetUp() const
     {
         coupling_->writeInfo(Info);
     }
+    else if (nSets() > 1)
+    {
+        Info<< "Coupling: none (no constant/couplingProperties): the sets"
+            << " are uncoupled, each moves on its own" << nl;
+    }
 }
 
 
@@ -272,6 +277,7 @@ Foam::slurry::sphDemSolver::sphDemSolver(Time& runTime)
             coupling_->start(runTime_.timeIndex() == 0);
         }
     }
+    checkStartedModels();
 
     lastGood_.reserve(sets_.size());
     for (const auto& s : sets_)

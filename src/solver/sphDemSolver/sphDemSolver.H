@@ -210,6 +210,9 @@ class sphDemSolver
         //- Stop with a message if the initial state is not valid
         void checkInitialState() const;
 
+        //- The same with the models' checks, once they have started
+        void checkStartedModels() const;
+
         //- Describe the first invalid particle (empty: all good)
         std::string findInstability() const;
 

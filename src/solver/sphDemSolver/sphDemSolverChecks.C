@@ -10,6 +10,10 @@
 
 void Foam::slurry::sphDemSolver::checkInitialState() const
 {
+    const double domainSize = (domain_.max() - domain_.min()).norm();
+    const double stepLength =
+        adjustTimeStep_
+      ? min(maxDeltaT_, runTime_.deltaTValue()) : runTime_.deltaTValue();
     for (const auto& setPtr : sets_)
     {
         const particleSet& set = *setPtr;
@@ -36,6 +40,17 @@ void Foam::slurry::sphDemSolver::checkInitialState() const
                     << "Fill only inside the domain (system/fillDict) or"
                     << " enlarge the domain." << nl << exit(FatalError);
             }
+            if (v[i].norm()*stepLength > domainSize)
+            {
+                FatalErrorInFunction
+                    << "Particle " << id[i] << " of set '"
+                    << set.name().c_str() << "' in " << startFile_
+                    << " has velocity " << str(v[i]).c_str() << ": at "
+                    << v[i].norm() << " m/s it would cross the whole domain ("
+                    << domainSize << " m) in one step of " << stepLength
+                    << " s; the state is corrupt or the set-up wrong" << nl
+                    << exit(FatalError);
+            }
             if
             (
                 domain_.dimension() == 2
@@ -57,6 +72,27 @@ void Foam::slurry::sphDemSolver::checkInitialState() const
                     << set.name().c_str() << "' of " << startFile_ << nl
                     << exit(FatalError);
             }
+        }
+    }
+}
+
+
+void Foam::slurry::sphDemSolver::checkStartedModels() const
+{
+    // The models' own checks (overlaps beyond maxOverlap, grains or
+    // liquid beyond a wall, speeds at or above the speed of sound,
+    // densities out of range) on the start state, before the first step
+    for (label s = 0; s < nSets(); ++s)
+    {
+        const std::string why = models_[s].check();
+        if (!why.empty())
+        {
+            FatalErrorInFunction
+                << "The start state " << startFile_ << " is not valid: set '"
+                << sets_[s]->name().c_str() << "': " << why.c_str() << nl
+                << "Fix the initial state (system/fillDict, then"
+                << " fillParticles) or the model's inputs." << nl
+                << exit(FatalError);
         }
     }
 }

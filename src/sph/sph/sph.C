@@ -316,6 +316,7 @@ void Foam::slurry::particleModels::sph::start()
     {
         dummies_.clearLayouts();
     }
+    checkStartState();
     if (settings_.sector)
     {
         wrapIntoSector();

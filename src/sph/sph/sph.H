@@ -468,6 +468,9 @@ private:
         std::string speedCheck() const;
         std::string wallCheck() const;
 
+        //- Stop on a start state that is not plausible (sphStartChecks.C)
+        void checkStartState() const;
+
 
 public:
 

@@ -4,6 +4,7 @@
 
 #include "viscometerGeometry.H"
 #include "inputChecks.H"
+#include "sizeGuard.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -95,6 +96,7 @@ void Foam::slurry::viscometer::viscometerGeometry::deriveSizes()
         maxRpm_ = max(maxRpm_, v);
     }
     dx_ = (Ro_ - Ri_)/resolution_;
+    checkParticleCount();
     // (a sector's box holds the images of the coupling's search too)
     margin_ = max(8*dx_, sector_ ? solidsReach_ : 0.0);
     V_ = maxRpm_*constant::mathematical::twoPi/60*Ri_;
@@ -115,6 +117,43 @@ void Foam::slurry::viscometer::viscometerGeometry::deriveSizes()
         // by g H/c0^2 < 0.5 %
         V_ = max(V_, std::sqrt(2*g*(fillLength_ + fillBottom_)));
     }
+}
+
+
+void Foam::slurry::viscometer::viscometerGeometry::checkParticleCount() const
+{
+    // A lower bound of the liquid particles of the scene, before any
+    // size is derived from the spacing: the annulus, or the sector (by
+    // default its arc at the bob spans three gaps), times the layers (a
+    // slab has ten by default, the cup its filled height)
+    const scalar pi = constant::mathematical::pi;
+    const double gap = Ro_ - Ri_;
+    const double annulus = pi*(Ro_*Ro_ - Ri_*Ri_)/(dx_*dx_);
+    double perLayer = annulus;
+    if (sector_)
+    {
+        perLayer =
+            dict_.found("sectorAngle")
+          ? annulus*dict_.get<scalar>("sectorAngle")/360
+          : std::min(annulus, 3*gap*gap/(dx_*dx_));
+    }
+    double layers = 1;
+    if (cup_)
+    {
+        layers = (spec_.length + spec_.bottomGap)/dx_;
+    }
+    else if (slab_)
+    {
+        layers =
+            dict_.found("slabThickness")
+          ? dict_.get<scalar>("slabThickness")/dx_
+          : 10;
+    }
+    input::checkSize
+    (
+        dict_, "resolution", perLayer*std::max(layers, 1.0),
+        input::bytesPerParticle, "liquid particles"
+    );
 }
 
 

@@ -122,6 +122,10 @@ class viscometerGeometry
         //- Radii, spacing, margin, reference velocity; cupAndBob3D heights
         void deriveSizes();
 
+        //- Stop, naming 'resolution', when the scene's liquid particles
+        //  could not fit in the machine's memory
+        void checkParticleCount() const;
+
         //- slab3D, sector3D: the slab depth, a whole number of layers
         void deriveSlab();
 

@@ -98,6 +98,19 @@ Foam::slurry::viscometer::readViscometerGeometry
 }
 
 
+Foam::wordList Foam::slurry::viscometer::validEntries()
+{
+    return
+    {
+        "scene", "innerRadius", "outerRadius", "length", "bottomGap",
+        "speeds", "rampTime", "resolution", "bobWall", "steadyState",
+        "solidsMassFraction", "solidsSet", "wallMaterial", "slabThickness",
+        "sectorAngle", "solidsArrangement", "solidsSeed",
+        "flowCurve", "speedOfSound", "mach", "warmStart"
+    };
+}
+
+
 Foam::slurry::viscometer::viscometerSpec
 Foam::slurry::viscometer::readViscometerSpec
 (
@@ -105,6 +118,7 @@ Foam::slurry::viscometer::readViscometerSpec
     const double solidsDiameter
 )
 {
+    input::checkEntries(dict, validEntries());
     viscometerSpec s = readViscometerGeometry(dict, solidsDiameter);
     s.scene = input::readChoice
     (

@@ -97,6 +97,9 @@ struct viscometerSpec
 
 
 //- The paper's eight bob speeds [rpm]
+//- Every entry constant/viscometerProperties may hold
+wordList validEntries();
+
 std::vector<double> paperSpeeds();
 
 //- The radii, length and bottom gap only (the flow-curve analysis);

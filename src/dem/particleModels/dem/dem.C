@@ -7,6 +7,8 @@
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -41,7 +43,8 @@ void Foam::slurry::particleModels::dem::makePairConstants()
 
 void Foam::slurry::particleModels::dem::addFields()
 {
-    set_.add<double>("radius", outputAndRestart, 0.0);
+    // (NaN: not in the start state, the set's default radius applies)
+    set_.add<double>("radius", outputAndRestart, std::nan(""));
     set_.add<std::int64_t>("material", outputAndRestart, -1);
     set_.add<vec3>("angularVelocity", outputAndRestart, vec3::Zero());
     set_.add<vec3>("force", restart, vec3::Zero());

@@ -35,7 +35,10 @@ void Foam::slurry::particleModels::dem::checkParticles()
 
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (R[i] == 0 && settings_.defaultRadius > 0)
+        // A radius absent from the start state is the set's default; a
+        // stored one must be valid (0 is not 'unset')
+        const bool given = !std::isnan(R[i]);
+        if (!given && settings_.defaultRadius > 0)
         {
             R[i] = settings_.defaultRadius;
         }
@@ -43,8 +46,8 @@ void Foam::slurry::particleModels::dem::checkParticles()
         {
             FatalErrorInFunction
                 << "Particle " << id[i] << " of set '" << set_.name().c_str()
-                << "' has radius " << R[i] << ": "
-                << (R[i] == 0 ? "no radius is given" : "must be > 0")
+                << "' has radius " << R[i] << " in the start state: "
+                << (given ? "it must be > 0 and finite" : "no radius is given")
                 << "." << nl << "Give the radius in the start state"
                 << " (system/fillDict: scalarFields { radius ...; }) or as"
                 << " 'radius' in the dictionary '" << set_.name().c_str()
