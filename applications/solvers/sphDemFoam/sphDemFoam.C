@@ -136,6 +136,29 @@ int main(int argc, char *argv[])
 
     slurry::sphDemSolver solver(runTime);
 
+    // A viscometer case turns its bob through the viscometer function
+    // object: without it (a misspelt type, a non-dictionary entry, which
+    // OpenFOAM only warns about) the bob would never turn
+    if (isFile(runTime.constantPath()/"viscometerProperties"))
+    {
+        const functionObjectList& functions = runTime.functionObjects();
+        bool scheduled = false;
+        forAll(functions, i)
+        {
+            scheduled = scheduled || functions[i].type() == "viscometer";
+        }
+        if (!scheduled)
+        {
+            FatalIOErrorInFunction(runTime.controlDict())
+                << "constant/viscometerProperties describes a viscometer, but"
+                << " the 'functions' of " << runTime.controlDict().name()
+                << " hold no function object of type viscometer: add"
+                << nl << "    functions { viscometer { type viscometer;"
+                << " libs (\"libslurryFunctionObjects.so\"); } }" << nl
+                << exit(FatalIOError);
+        }
+    }
+
     if (args.found("checkInput"))
     {
         Info<< "Input checked: no errors" << nl << "End" << nl << endl;

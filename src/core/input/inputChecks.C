@@ -245,10 +245,26 @@ const Foam::dictionary& Foam::slurry::input::subDict
     if (!d)
     {
         FatalIOErrorInFunction(dict)
-            << "Missing sub-dictionary '" << key << "' in dictionary "
-            << dict.name() << nl << exit(FatalIOError);
+            << (dict.found(key, keyType::LITERAL) ? "Entry" : "Missing sub-dictionary")
+            << " '" << key << "' in dictionary " << dict.name()
+            << (dict.found(key, keyType::LITERAL) ? " is not a sub-dictionary { ... }" : "")
+            << nl << exit(FatalIOError);
     }
     return *d;
+}
+
+
+const Foam::dictionary* Foam::slurry::input::optionalSubDict
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return nullptr;
+    }
+    return &subDict(dict, key);
 }
 
 

@@ -120,6 +120,10 @@ vector readVector
 //- Required sub-dictionary (message names the parent file)
 const dictionary& subDict(const dictionary& dict, const word& key);
 
+//- Optional sub-dictionary: null when absent, an error when the entry is
+//  there but not a dictionary
+const dictionary* optionalSubDict(const dictionary& dict, const word& key);
+
 } // End namespace input
 } // End namespace slurry
 } // End namespace Foam

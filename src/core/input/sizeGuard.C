@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <sys/resource.h>
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -70,6 +72,7 @@ std::string tooLarge
 
 double Foam::slurry::input::availableMemory()
 {
+    double available = 0;
     std::ifstream meminfo("/proc/meminfo");
     std::string key;
     double kB = 0;
@@ -78,12 +81,29 @@ double Foam::slurry::input::availableMemory()
     {
         if (key == "MemAvailable:")
         {
-            return 1024*kB;
+            available = 1024*kB;
+            break;
         }
     }
-    const long pages = sysconf(_SC_PHYS_PAGES);
-    const long pageSize = sysconf(_SC_PAGE_SIZE);
-    return (pages > 0 && pageSize > 0) ? double(pages)*double(pageSize) : 0;
+    if (!(available > 0))
+    {
+        const long pages = sysconf(_SC_PHYS_PAGES);
+        const long pageSize = sysconf(_SC_PAGE_SIZE);
+        available =
+            (pages > 0 && pageSize > 0) ? double(pages)*double(pageSize) : 0;
+    }
+
+    // A limit on the process's address space (ulimit -v) caps it too
+    rlimit limit;
+    if
+    (
+        getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY
+    )
+    {
+        const double cap = double(limit.rlim_cur);
+        available = (available > 0) ? std::min(available, cap) : cap;
+    }
+    return available;
 }
 
 

@@ -164,7 +164,11 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     fluid_(findSet(sets, dict_, "fluid")),
     solids_(findSet(sets, dict_, "solids")),
     drag_(dragModel::New(dict_)),
-    suspension_(dict_.subOrEmptyDict("suspensionStress")),
+    suspension_
+    (
+        input::optionalSubDict(dict_, "suspensionStress")
+      ? dict_.subDict("suspensionStress") : dictionary()
+    ),
     runTime_(runTime),
     sector_(sector),
     fluidImages_(sector.get()),

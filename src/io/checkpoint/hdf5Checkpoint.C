@@ -8,6 +8,7 @@
 #include "atomicOutput.H"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <hdf5.h>
 
@@ -55,6 +56,13 @@ struct handle
     ~handle() { if (id >= 0) close(id); }
     handle(const handle&) = delete;
     operator hid_t() const { return id; }
+};
+
+
+//- A write that failed (thrown inside the scope of the open handles)
+struct writeFailure : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
 };
 
 
@@ -166,9 +174,14 @@ void Foam::slurry::hdf5Checkpoint::write
     mkDir(file.path());
     const fileName tmp(atomicOutput::temporary(file));
 
+    // A failure (a full disk) leaves the scope first, so that every HDF5
+    // handle is closed before the run stops, and removes the temporary
+    std::string failure;
+    try
     {
         handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
         H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+        H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
         handle f
         (
             H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
@@ -176,7 +189,7 @@ void Foam::slurry::hdf5Checkpoint::write
         );
         if (f < 0)
         {
-            fail(tmp, "cannot create the file");
+            throw writeFailure("cannot create the file");
         }
 
         writeStringAttr(f, "format", formatName);
@@ -211,7 +224,7 @@ void Foam::slurry::hdf5Checkpoint::write
             );
             if (g < 0)
             {
-                fail(tmp, "cannot create group '" + set->name() + "'");
+                throw writeFailure("cannot create group '" + set->name() + "'");
             }
             writeAttr(g, "size", std::int64_t(set->size()));
 
@@ -267,9 +280,8 @@ void Foam::slurry::hdf5Checkpoint::write
                     )
                 )
                 {
-                    fail
+                    throw writeFailure
                     (
-                        tmp,
                         "cannot write field '" + field->name()
                       + "' of set '" + set->name() + "'"
                     );
@@ -279,8 +291,17 @@ void Foam::slurry::hdf5Checkpoint::write
         }
         if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0)
         {
-            fail(tmp, "cannot flush the file");
+            throw writeFailure("cannot flush the file");
         }
+    }
+    catch (const writeFailure& e)
+    {
+        failure = e.what();
+    }
+    if (!failure.empty())
+    {
+        Foam::rm(tmp);
+        fail(tmp, failure + " (disk full?)");
     }
 
     if (!Foam::mv(tmp, file))
@@ -387,7 +408,20 @@ Foam::slurry::hdf5Checkpoint::runState Foam::slurry::hdf5Checkpoint::read
                 reports[s].absent = true;
                 continue;
             }
-            fail(file, "has no particle set '" + setName + "'");
+            std::string held;
+            for (const std::string& nm : children(f))
+            {
+                if (nm != "state")
+                {
+                    held += (held.empty() ? "" : " ") + nm;
+                }
+            }
+            fail
+            (
+                file,
+                "has no particle set '" + setName + "' (a set of"
+                " constant/sphDemProperties); it holds the sets: " + held
+            );
         }
         handle g(H5Gopen2(f, setName.c_str(), H5P_DEFAULT), H5Gclose);
         std::int64_t n = -1;

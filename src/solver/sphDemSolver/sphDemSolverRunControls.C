@@ -14,6 +14,8 @@ Description
 #include "inputChecks.H"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -60,7 +62,18 @@ void Foam::slurry::sphDemSolver::checkRunControls() const
     const scalar start = runTime_.value();
     const scalar end = runTime_.endTime().value();
     const word stopAt = cd.getOrDefault<word>("stopAt", "endTime");
-    if (stopAt == "endTime")
+    // A restart of a run that has reached its endTime (a kill after its
+    // last write) takes no step: it completes the output and ends
+    const bool finished =
+        cd.getOrDefault<word>("startFrom", "") == "latestTime"
+     && runTime_.timeIndex() > 0
+     && mag(end - start) < 0.5*dt;
+    if (finished)
+    {
+        Info<< "The run is at its endTime " << end << ": nothing to step"
+            << " (raise endTime to continue it)" << nl;
+    }
+    if (stopAt == "endTime" && !finished)
     {
         if (!std::isfinite(end) || !(end > start))
         {
@@ -72,18 +85,38 @@ void Foam::slurry::sphDemSolver::checkRunControls() const
                 " and must end after it: raise endTime to continue a run"
             );
         }
-        if (!adjustTimeStep_ && dt > end - start)
+        // (Time runs while t < endTime - deltaT/2)
+        if (!adjustTimeStep_ && end - start < 0.5*dt)
         {
             badControl
             (
                 cd, "deltaT", Foam::name(dt),
-                "the time step is longer than the whole run (endTime - start"
-                " = " + Foam::name(end - start) + "), which would take no"
-                " step"
+                "the time step is more than twice the whole run (endTime -"
+                " start = " + Foam::name(end - start) + "), which would take"
+                " no step"
             );
         }
     }
 
+    const std::vector<std::pair<word, wordList>> choices =
+    {
+        {"startFrom", {"firstTime", "startTime", "latestTime"}},
+        {"stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}},
+        {
+            "writeControl",
+            {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"}
+        },
+        {"writeFormat", {"ascii", "binary"}},
+        {"writeCompression", {"on", "off", "yes", "no", "true", "false"}},
+        {"timeFormat", {"general", "fixed", "scientific"}}
+    };
+    for (const auto& c : choices)
+    {
+        if (cd.found(c.first))
+        {
+            input::readChoice(cd, c.first, c.second);
+        }
+    }
     const word writeControl = cd.get<word>("writeControl");
     if (writeControl == "timeStep")
     {

@@ -88,7 +88,10 @@ void Foam::slurry::sphDemSolver::loadState()
     {
         for (const std::string& field : reports[s].missing)
         {
-            if (!freshStart)
+            // Every state holds these (fillParticles writes them)
+            const bool always =
+                field == "id" || field == "position" || field == "velocity";
+            if (!freshStart || always)
             {
                 FatalErrorInFunction
                     << "Checkpoint " << startFile_ << " (step "
@@ -198,6 +201,15 @@ void Foam::slurry::sphDemSolver::writeTimeDirectory
     const fileName dir = runTime_.path()/timeName;
     const fileName staging = atomicOutput::temporary(dir);
     rmDir(staging, true);
+
+    // OpenFOAM's function objects write their state
+    // (uniform/functionObjects) straight into the time directory at a
+    // write time: that incomplete directory moves into the temporary one
+    // first, and returns with the rest
+    if (isDir(dir) && !isFile(dir/hdf5Checkpoint::fileName_))
+    {
+        atomicOutput::commit(dir, staging);
+    }
     hdf5Checkpoint::write(staging/hdf5Checkpoint::fileName_, sets, state);
 
     // OpenFOAM's uniform/time, as Time::writeTimeDict writes it (but

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dummyWalls.H"
+#include "inputChecks.H"
 #include "vectorString.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -65,7 +66,7 @@ void Foam::slurry::dummyWalls::read
     const domainBox& domain
 )
 {
-    if (const dictionary* wd = sphDict.findDict("walls"))
+    if (const dictionary* wd = input::optionalSubDict(sphDict, "walls"))
     {
         for (const entry& e : *wd)
         {

@@ -46,8 +46,13 @@ void Foam::slurry::particleModels::dem::checkParticles()
         {
             FatalErrorInFunction
                 << "Particle " << id[i] << " of set '" << set_.name().c_str()
-                << "' has radius " << R[i] << " in the start state: "
-                << (given ? "it must be > 0 and finite" : "no radius is given")
+                << "' has "
+                << (
+                       given
+                     ? std::string("radius ") + Foam::name(R[i])
+                     + " in the start state: it must be > 0 and finite"
+                     : std::string("no radius: no radius is given")
+                   ).c_str()
                 << "." << nl << "Give the radius in the start state"
                 << " (system/fillDict: scalarFields { radius ...; }) or as"
                 << " 'radius' in the dictionary '" << set_.name().c_str()
@@ -121,7 +126,8 @@ void Foam::slurry::particleModels::dem::sizeSearch()
     if (cellSize_ > periodicLimit*(1 + 1e-12))
     {
         FatalErrorInFunction
-            << "Particle set '" << set_.name().c_str() << "': the neighbour"
+            << "Particle set '" << set_.name().c_str() << "' ("
+            << demDict_.dictionary::name() << "): the neighbour"
             << " search needs 2 max(radius) + skin = " << cellSize_
             << " m, more than half of a periodic length of the domain"
             << " (" << 2*periodicLimit << " m): enlarge the domain" << nl

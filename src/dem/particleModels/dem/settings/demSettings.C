@@ -206,6 +206,25 @@ Foam::slurry::granular::demSettings::demSettings
         valid.append(w);
     }
     valid.append(setName);
+
+    // Defaults of a set that constant/sphDemProperties does not move by
+    // this model (a misspelt set name there or here)
+    for (const entry& e : d)
+    {
+        if
+        (
+            e.isDict() && !valid.found(e.keyword())
+         && (e.dict().found("radius") || e.dict().found("material"))
+        )
+        {
+            FatalIOErrorInFunction(d)
+                << "Dictionary " << d.name() << " gives the defaults of a set '"
+                << e.keyword() << "', but the DEM set of"
+                << " constant/sphDemProperties (particleSets) is '" << setName
+                << "': rename one of them so that they match" << nl
+                << exit(FatalIOError);
+        }
+    }
     input::checkEntries(d, valid);
 
     readSubSteps(d);
