@@ -36,35 +36,6 @@ std::string bytesText(const double b)
 }
 
 
-//- Why count items of bytesEach cannot be held, or empty if they can
-std::string tooLarge
-(
-    const double count,
-    const double bytesEach,
-    const char* what,
-    const double maxCount
-)
-{
-    std::ostringstream os;
-    os.precision(3);
-    if (!std::isfinite(count) || count > maxCount)
-    {
-        os << "gives about " << count << " " << what << ", more than the "
-           << maxCount << " an index of this build can hold";
-        return os.str();
-    }
-    const double need = count*bytesEach;
-    const double have = Foam::slurry::input::availableMemory();
-    if (have > 0 && need > have)
-    {
-        os << "gives about " << count << " " << what << ", needing at least "
-           << bytesText(need) << ", more than the " << bytesText(have)
-           << " of memory this machine has available";
-        return os.str();
-    }
-    return std::string();
-}
-
 } // End anonymous namespace
 
 
@@ -107,6 +78,35 @@ double Foam::slurry::input::availableMemory()
 }
 
 
+std::string Foam::slurry::input::sizeProblem
+(
+    const double count,
+    const double bytesEach,
+    const char* what,
+    const double maxCount
+)
+{
+    std::ostringstream os;
+    os.precision(3);
+    if (!std::isfinite(count) || count > maxCount)
+    {
+        os << "gives about " << count << " " << what << ", more than the "
+           << maxCount << " an index of this build can hold";
+        return os.str();
+    }
+    const double need = count*bytesEach;
+    const double have = availableMemory();
+    if (have > 0 && need > have)
+    {
+        os << "gives about " << count << " " << what << ", needing at least "
+           << bytesText(need) << ", more than the " << bytesText(have)
+           << " of memory this machine has available";
+        return os.str();
+    }
+    return std::string();
+}
+
+
 void Foam::slurry::input::checkSize
 (
     const dictionary& dict,
@@ -117,7 +117,7 @@ void Foam::slurry::input::checkSize
     const double maxCount
 )
 {
-    const std::string why = tooLarge(count, bytesEach, what, maxCount);
+    const std::string why = sizeProblem(count, bytesEach, what, maxCount);
     if (!why.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -128,23 +128,5 @@ void Foam::slurry::input::checkSize
     }
 }
 
-
-void Foam::slurry::input::checkSize
-(
-    const std::string& source,
-    const double count,
-    const double bytesEach,
-    const char* what,
-    const double maxCount
-)
-{
-    const std::string why = tooLarge(count, bytesEach, what, maxCount);
-    if (!why.empty())
-    {
-        FatalErrorInFunction
-            << source.c_str() << " " << why.c_str() << "."
-            << nl << exit(FatalError);
-    }
-}
 
 // ************************************************************************* //

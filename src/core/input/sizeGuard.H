@@ -55,11 +55,10 @@ void checkSize
     const double maxCount = 2.0e9
 );
 
-//- The same for a size that is not read from a dictionary entry: source
-//  says where it comes from (e.g. a file and the quantity)
-void checkSize
+//- Why count items of bytesEach cannot be held ("gives about N <what>,
+//  needing ..."), or empty if they can
+std::string sizeProblem
 (
-    const std::string& source,
     const double count,
     const double bytesEach,
     const char* what,

@@ -147,23 +147,20 @@ Foam::slurry::cellLinkedList::cellLinkedList
     }
 
     // Refuse a grid the machine cannot hold (a cut-off far below the
-    // domain's size) before allocating it
+    // domain's size) before allocating it (16 bytes a cell at least)
     double nCells = 1;
     for (int a = 0; a < domain_.dimension(); ++a)
     {
         nCells *= std::max(1.0, domain_.length()[a]/cutoff);
     }
-    const double bytesPerCell = 16;
-    const double available = input::availableMemory();
-    if (nCells > 2.0e9 || (available > 0 && nCells*bytesPerCell > available))
+    const std::string tooMany = input::sizeProblem(nCells, 16, "cells");
+    if (!tooMany.empty())
     {
         std::ostringstream os;
         os.precision(3);
-        os  << "cells of " << cutoff << " m over the domain need about "
-            << nCells << " cells (" << nCells*bytesPerCell/1e9 << " GB), more"
-            << " than this machine holds (" << available/1e9 << " GB"
-            << " available): the cut-off, set by the particle spacing or"
-            << " size, is too small for the domain";
+        os  << "cells of " << cutoff << " m over the domain: " << tooMany
+            << "; the cut-off, set by the particle spacing or size, is too"
+            << " small for the domain";
         throw std::invalid_argument(os.str());
     }
 
