@@ -27,6 +27,12 @@ const char* const formatName = "slurryFoam particle checkpoint";
 const std::int64_t formatVersion = 2;
 const std::int64_t oldestVersion = 1;
 
+//- No HDF5 clean-up at exit: after a failed write (a full disk) the file
+//  cannot be closed, and the library's exit handler would crash flushing
+//  it after the error was reported.  Every successful write and read
+//  closes its handles itself.  (Before any other HDF5 call: at load.)
+const herr_t noExitCleanUp = H5dont_atexit();
+
 
 // * * * * * * * * * * * * * * * Local Helpers * * * * * * * * * * * * * * //
 
