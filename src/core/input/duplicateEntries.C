@@ -31,9 +31,9 @@ void Foam::slurry::input::refuseDuplicateEntries(const fileName& file)
     string duplicateIn;
     label line = -1;
     string what;
-    entry::globalInputMode = entry::inputMode::ERROR;
     try
     {
+        strictInputMode strict;
         dict.read(is, false);
     }
     catch (const Foam::IOerror& e)
@@ -47,7 +47,6 @@ void Foam::slurry::input::refuseDuplicateEntries(const fileName& file)
     }
     catch (const Foam::error&)
     {}
-    entry::resetInputMode();
     FatalError.throwExceptions(throwing);
     FatalIOError.throwExceptions(throwingIO);
 

@@ -25,6 +25,7 @@ SourceFiles
 #define slurry_duplicateEntries_H
 
 #include "fileName.H"
+#include "entry.H"
 
 namespace Foam
 {
@@ -32,6 +33,19 @@ namespace slurry
 {
 namespace input
 {
+
+//- While in scope, a dictionary read from a stream stops at a keyword
+//  given twice (OpenFOAM's 'error' input mode); for the dictionaries
+//  inside lists, which the file's check cannot see
+class strictInputMode
+{
+public:
+    strictInputMode() { entry::globalInputMode = entry::inputMode::ERROR; }
+    ~strictInputMode() { entry::resetInputMode(); }
+    strictInputMode(const strictInputMode&) = delete;
+    void operator=(const strictInputMode&) = delete;
+};
+
 
 //- Stop at the first keyword that the dictionary file repeats in one scope
 void refuseDuplicateEntries(const fileName& file);

@@ -9,6 +9,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "materialTable.H"
+#include "duplicateEntries.H"
 #include "error.H"
 #include "ITstream.H"
 #include "token.H"
@@ -271,7 +272,12 @@ void Foam::slurry::granular::materialTable::readInteractions
           ? string("interactions.default")
           : string("interactions.(" + names_[ia] + "," + names_[ib] + ")")
         );
-        const dictionary d(scope, dict, is);
+        // (a keyword given twice in the pair's dictionary is an error)
+        const dictionary d = [&]
+        {
+            input::strictInputMode strict;
+            return dictionary(scope, dict, is);
+        }();
         const pairCoeffs c = readInteraction(d);
 
         storeInteraction(is, where, ia, ib, pairName, c, g);

@@ -13,6 +13,32 @@
 
 #include <cstdio>
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A directory holding nothing but OpenFOAM's function-object state
+//  (uniform/functionObjects), which the function objects write into the
+//  time directory in the instant before the solver moves it aside
+bool onlyFunctionObjectState(const Foam::fileName& dir)
+{
+    using namespace Foam;
+    const auto onlySubDirectory = [](const fileName& d, const word& sub)
+    {
+        const fileNameList dirs = readDir(d, fileName::DIRECTORY);
+        return
+            readDir(d, fileName::FILE).empty()
+         && dirs.size() == 1 && dirs[0] == sub;
+    };
+    return
+        onlySubDirectory(dir, "uniform")
+     && onlySubDirectory(dir/"uniform", "functionObjects");
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::slurry::incompleteTimes::setAside(const fileName& caseDir)
@@ -44,6 +70,14 @@ Foam::label Foam::slurry::incompleteTimes::setAside(const fileName& caseDir)
             break;
         }
         const fileName from = caseDir/name;
+        if (onlyFunctionObjectState(from))
+        {
+            // Nothing of the run's state: the write of that time redoes it
+            rmDir(from, true);
+            Info<< "Removed " << from << ", which held only the function"
+                << " objects' state of a write that did not complete" << nl;
+            continue;
+        }
         fileName to = caseDir/("." + name + ".incomplete");
         for (label k = 1; exists(to, false); ++k)
         {

@@ -369,6 +369,10 @@ void Foam::slurry::sphDemSolver::evolve()
     // Function objects may end the run here (setEndTime): then this
     // state is written below
     runTime_.functionObjects().execute();
+    if (runTime_.writeTime())
+    {
+        stageFunctionObjectState(runTime_.timeName());
+    }
 
     if (sortInterval_ > 0 && runTime_.timeIndex() % sortInterval_ == 0)
     {

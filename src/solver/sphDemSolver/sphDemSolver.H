@@ -221,6 +221,10 @@ class sphDemSolver
 
         hdf5Checkpoint::runState currentState() const;
 
+        //- Move a time directory that holds only the function objects'
+        //  state into its temporary name (sphDemSolverState.C)
+        void stageFunctionObjectState(const word& timeName) const;
+
         //- Write <case>/<timeName> (particles.h5 and uniform/time) under
         //  a temporary name and rename it into place when complete
         void writeTimeDirectory

@@ -189,6 +189,25 @@ Foam::slurry::sphDemSolver::currentState() const
 }
 
 
+void Foam::slurry::sphDemSolver::stageFunctionObjectState
+(
+    const word& timeName
+) const
+{
+    // OpenFOAM's function objects write their state (uniform/
+    // functionObjects) straight into the time directory at a write time:
+    // that directory, without a checkpoint, moves into the temporary one
+    // and returns with the rest
+    const fileName dir = runTime_.path()/timeName;
+    if (isDir(dir) && !isFile(dir/hdf5Checkpoint::fileName_))
+    {
+        const fileName staging = atomicOutput::temporary(dir);
+        rmDir(staging, true);
+        atomicOutput::commit(dir, staging);
+    }
+}
+
+
 void Foam::slurry::sphDemSolver::writeTimeDirectory
 (
     const word& timeName,
@@ -200,16 +219,7 @@ void Foam::slurry::sphDemSolver::writeTimeDirectory
     // full disk leaves the previous time directories as they were
     const fileName dir = runTime_.path()/timeName;
     const fileName staging = atomicOutput::temporary(dir);
-    rmDir(staging, true);
-
-    // OpenFOAM's function objects write their state
-    // (uniform/functionObjects) straight into the time directory at a
-    // write time: that incomplete directory moves into the temporary one
-    // first, and returns with the rest
-    if (isDir(dir) && !isFile(dir/hdf5Checkpoint::fileName_))
-    {
-        atomicOutput::commit(dir, staging);
-    }
+    stageFunctionObjectState(timeName);
     hdf5Checkpoint::write(staging/hdf5Checkpoint::fileName_, sets, state);
 
     // OpenFOAM's uniform/time, as Time::writeTimeDict writes it (but

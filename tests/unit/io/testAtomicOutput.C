@@ -64,8 +64,14 @@ TEST(incompleteTimes, newerDirectoriesWithoutACheckpointAreSetAside)
     mkDir(dir/"0.2");
     std::ofstream(dir/"0.2"/"particles.h5.tmp") << "an older build's leftover";
     mkDir(dir/"0.3");
+    // (only OpenFOAM's function-object state: removed, not set aside)
+    mkDir(dir/"0.35"/"uniform"/"functionObjects");
+    std::ofstream(dir/"0.35"/"uniform"/"functionObjects"/"functionObjectProperties")
+        << "FoamFile {}";
 
     EXPECT_EQ(incompleteTimes::setAside(dir), 2);
+    EXPECT_FALSE(exists(dir/"0.35"));
+    EXPECT_FALSE(exists(dir/".0.35.incomplete"));
     EXPECT_FALSE(exists(dir/"0.2"));
     EXPECT_FALSE(exists(dir/"0.3"));
     EXPECT_TRUE(isFile(dir/".0.2.incomplete"/"particles.h5.tmp"));
