@@ -35,11 +35,14 @@ Description
     recovered exactly (an exact property of this Hertzian damping form, see
     Antypov & Elliott 2011); with allowAttraction false (the usual choice)
     it is clipped at zero, the bodies separate a little early and the
-    restitution obtained is higher than the input, e.g.
+    restitution obtained with the same beta is higher than the input, e.g.
     \verbatim
         e input             0.1    0.3    0.5    0.7    0.9
         e, clipped force    0.253  0.397  0.550  0.718  0.902
     \endverbatim
+    and materialTable calibrates beta to the clipped force on request
+    (calibrateRestitution yes, restitutionCalibration.H): the kernel is
+    the same, only the coefficient differs.
 
     Tangential force.  Each step the stored overlap \f$ \delta_t \f$ is
     first rotated into the current tangent plane (its normal component is

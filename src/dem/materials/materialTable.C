@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "materialTable.H"
+#include "restitutionCalibration.H"
 #include "inputChecks.H"
 #include "error.H"
 #include "IOstreams.H"
@@ -38,7 +39,7 @@ const Foam::wordList Foam::slurry::granular::materialTable::rollingModelNames
 const Foam::wordList Foam::slurry::granular::materialTable::entryNames
 {
     "normalModel", "tangentialModel", "dampingModel", "rollingModel",
-    "allowAttraction", "materials", "interactions"
+    "allowAttraction", "calibrateRestitution", "materials", "interactions"
 };
 
 
@@ -117,6 +118,10 @@ void Foam::slurry::granular::materialTable::readModels(const dictionary& dict)
     law_.allowAttraction = dict.getOrDefault<Switch>
     (
         "allowAttraction", Switch(false), keyType::LITERAL
+    );
+    calibrateRestitution_ = dict.getOrDefault<Switch>
+    (
+        "calibrateRestitution", Switch(false), keyType::LITERAL
     );
 }
 
@@ -226,7 +231,11 @@ Foam::slurry::granular::materialTable::readInteraction(const dictionary& d) cons
         // Without damping every contact is elastic
         c.restitution = 1;
     }
-    c.beta = dampingBeta(c.restitution);
+    // (with the attractive force clipped: the beta that returns e)
+    c.beta =
+        (!law_.allowAttraction && calibrateRestitution_)
+      ? clippedDampingBeta(c.restitution)
+      : dampingBeta(c.restitution);
 
     const bool frictional = law_.tangential == tangentialModel::mindlin;
     if (frictional || d.found("friction", keyType::LITERAL))
@@ -346,6 +355,10 @@ void Foam::slurry::granular::materialTable::writeInfo(Ostream& os) const
         << "    dampingModel    " << modelName(law_.damping) << nl
         << "    rollingModel    " << modelName(law_.rolling) << nl
         << "    allowAttraction " << Switch(law_.allowAttraction) << nl
+        << "    calibrateRestitution "
+        << Switch(!law_.allowAttraction && calibrateRestitution_)
+        << " (restitution " << (law_.allowAttraction || calibrateRestitution_
+               ? "as input" : "of the unclipped damping, higher") << ")" << nl
         << "    materials" << nl;
 
     forAll(names_, i)

@@ -40,6 +40,7 @@ Usage
         dampingModel     viscoelastic;  // viscoelastic | none
         rollingModel     epsd;          // epsd | constantTorque | none
         allowAttraction  false;         // optional, default false
+        calibrateRestitution yes;       // optional, default no
 
         materials
         {
@@ -74,14 +75,22 @@ Usage
         dampingModel    | viscoelastic or none (elastic)  | yes      |
         rollingModel    | epsd, constantTorque or none    | yes      |
         allowAttraction | attractive normal force kept    | no       | false
+        calibrateRestitution | damping set for the clipped force | no | no
         materials       | dictionary of materials by name | yes      |
         interactions    | list of pair or default entries | yes      |
     \endtable
 
     allowAttraction: with damping the total normal force can become
     attractive near the end of a contact; true keeps it, and the input
-    restitution is recovered; false clips it at zero, and the restitution
-    obtained is higher (input 0.3 gives 0.397, see contactLaw.H).
+    restitution is recovered with beta = ln e/sqrt(ln^2 e + pi^2).  false
+    clips it at zero.  With calibrateRestitution yes beta is then the one
+    for which the clipped contact returns the input restitution
+    (restitutionCalibration.H: e 0.3 takes |beta| 0.4972 instead of
+    0.3579), so the input e is the measured e.  With calibrateRestitution
+    no (the default, the form of EDEM and LIGGGHTS, in which the studies
+    of doc/ were computed) beta stays the unclipped one and the input is
+    a different quantity: the restitution obtained is higher (input 0.3
+    gives 0.397, see contactLaw.H); the run's log says which.
 
     Material entries:
     \table
@@ -142,6 +151,10 @@ class materialTable
     // Private data
 
         contactLaw law_;
+
+        //- beta calibrated to the clipped normal force
+        bool calibrateRestitution_ = false;
+
         wordList names_;
         std::vector<materialProperties> materials_;
 

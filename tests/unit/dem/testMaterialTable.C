@@ -7,6 +7,7 @@
 #include "slurryTestTools.H"
 #include "demTestTools.H"
 #include "materialTable.H"
+#include "restitutionCalibration.H"
 #include "OStringStream.H"
 
 #include <cstdlib>
@@ -29,6 +30,7 @@ const char* usageExample = R"(
         dampingModel     viscoelastic;  // viscoelastic | none
         rollingModel     epsd;          // epsd | constantTorque | none
         allowAttraction  false;         // optional, default false
+        calibrateRestitution yes;       // optional, default no
 
         materials
         {
@@ -139,7 +141,8 @@ void checkUsageTable(const materialTable& t)
         EXPECT_DOUBLE_EQ(c.friction, 0.3);
         EXPECT_DOUBLE_EQ(c.restitution, 0.3);
         EXPECT_DOUBLE_EQ(c.rollingFriction, 0.1);
-        EXPECT_DOUBLE_EQ(c.beta, dampingBeta(0.3));
+        // (the attractive force clipped: beta calibrated to return 0.3)
+        EXPECT_DOUBLE_EQ(c.beta, clippedDampingBeta(0.3));
         const double Ystar = 1/(0.91/1e7 + 0.91/2e11);
         const double Gstar =
             1/(2*1.7*1.3/1e7 + 2*1.7*1.3/2e11);

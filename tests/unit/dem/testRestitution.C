@@ -7,6 +7,7 @@
 
 #include "demTestTools.H"
 #include "twoBodySystem.H"
+#include "restitutionCalibration.H"
 
 using namespace demTest;
 
@@ -118,6 +119,78 @@ TEST(demRestitution, independentOfImpactSpeed)
     }
     report("restitutionSpeedDependence", std::fabs(eAt[0] - eAt[1]));
     EXPECT_LT(std::fabs(eAt[0] - eAt[1]), 2e-4);
+}
+
+
+TEST(demRestitution, calibratedClippedForceReturnsTheInputInPairAndWallContacts)
+{
+    // calibrateRestitution (the default with allowAttraction false): the
+    // beta of restitutionCalibration.H makes the clipped contact return
+    // the input e, to 0.5 %, for e from 0.05 to 0.95, against a rigid
+    // plane and between two unequal spheres, at two impact speeds
+    const double Y = 3.8e11, nu = 0.23, rho = 4000;
+    const contactLaw l = law
+    (
+        tangentialModel::none, dampingModel::viscoelastic,
+        rollingModel::none, false
+    );
+    double worst = 0;
+    for (int i = 1; i <= 19; ++i)
+    {
+        const double e = 0.05*i;
+        for (const bool pair : {false, true})
+        {
+            for (const double v : {3.9, 0.2})
+            {
+                pairCoeffs c = pair
+                  ? coeffs(Y, nu, Y, nu, e, 0) : coeffs(Y, nu, rigid, 0, e, 0);
+                c.beta = clippedDampingBeta(e);
+
+                rigidSphere a = rigidSphere::solid(2.5e-3, rho);
+                rigidSphere b = rigidSphere::solid(4e-3, rho);
+                const double mstar = pair ? a.mass*b.mass/(a.mass + b.mass) : a.mass;
+                const double Rstar = pair ? 2.5e-3*4e-3/6.5e-3 : 2.5e-3;
+                const double tc = hertzContactTime(mstar, Rstar, c.Ystar, v);
+                const double dt = tc/4000;
+                a.position = vec3(0, 0, 2.5e-3 + 2.5*v*dt);
+                a.velocity = vec3(0, 0, -v);
+                b.position = vec3(0, 0, -4e-3);
+                double eOut = 0;
+                if (pair)
+                {
+                    twoBodySystem sys(l, c, a, b);
+                    ASSERT_TRUE(sys.runImpact(dt, 5*tc).completed);
+                    eOut =
+                        (sys.sphere().velocity.z() - sys.other().velocity.z())/v;
+                }
+                else
+                {
+                    twoBodySystem sys(l, c, a, planeWall());
+                    ASSERT_TRUE(sys.runImpact(dt, 5*tc).completed);
+                    eOut = sys.sphere().velocity.z()/v;
+                }
+                worst = std::max(worst, relErr(eOut, e));
+                EXPECT_LT(relErr(eOut, e), 0.005)
+                    << (pair ? "pair" : "wall") << " e = " << e << " v = " << v
+                    << ": measured " << eOut;
+            }
+        }
+    }
+    report("worstRelErrorCalibratedClippedRestitution", worst);
+}
+
+
+TEST(demRestitution, calibrationInvertsTheClippedRelation)
+{
+    // The clipped relation of the reference table, and its inverse
+    for (const auto& row : clippedTable)
+    {
+        EXPECT_NEAR(clippedRestitution(dampingBeta(row[0])), row[1], 1e-4)
+            << "e = " << row[0];
+        EXPECT_NEAR(clippedRestitution(clippedDampingBeta(row[0])), row[0], 1e-6);
+        EXPECT_LT(clippedDampingBeta(row[0]), dampingBeta(row[0]));
+    }
+    EXPECT_EQ(clippedDampingBeta(1), 0);
 }
 
 
