@@ -169,11 +169,13 @@ public:
             return false;
         }
 
-        //- The part of loadOnWall that the solids' suspension stress
-        //  gives (in the liquid's viscosity); false if none
-        virtual bool suspensionLoadOnWall
+        //- A named part of loadOnWall that the solids' suspension stress
+        //  gives (the liquid's: 'suspension', of the mixture's viscosity;
+        //  the solids': 'lubrication', of their films); false if none
+        virtual bool loadPartOnWall
         (
             const word& wallName,
+            word& part,
             vec3& force,
             vec3& torque
         ) const

@@ -357,26 +357,28 @@ void Foam::slurry::viscometerControl::update
     const vec3 axis = vec3::UnitZ();
     std::vector<scalar> parts(models.size(), 0);
     scalar total = 0;
-    // The part of a liquid's torque that the solids' suspension stress
-    // adds (a share of its column, not added to the total again)
-    std::vector<scalar> suspension;
-    std::vector<const particleSet*> suspensionSets;
+    // The parts of a set's torque that the solids' suspension stress
+    // gives (the liquid's mixture viscosity, the solids' lubrication: a
+    // share of the set's column, not added to the total again)
+    std::vector<scalar> shares;
+    std::vector<std::string> shareNames;
     forAll(models, m)
     {
+        // (annulus2D: the coupled solids stand for a layer layerDepth_
+        // thick)
+        const scalar scale =
+            torqueScale_/(sets[m] == solids_ ? layerDepth_ : 1);
         vec3 F = vec3::Zero(), T = vec3::Zero();
         if (models[m].loadOnWall(bobWall_, F, T))
         {
-            // (annulus2D: the coupled solids stand for a layer
-            // layerDepth_ thick)
-            const scalar scale =
-                torqueScale_/(sets[m] == solids_ ? layerDepth_ : 1);
             parts[m] = -scale*T.dot(axis);
             total += parts[m];
         }
-        if (models[m].suspensionLoadOnWall(bobWall_, F, T))
+        word part;
+        if (models[m].loadPartOnWall(bobWall_, part, F, T))
         {
-            suspension.push_back(-torqueScale_*T.dot(axis));
-            suspensionSets.push_back(sets[m]);
+            shares.push_back(-scale*T.dot(axis));
+            shareNames.push_back(sets[m]->name() + "." + part);
         }
     }
 
@@ -392,9 +394,9 @@ void Foam::slurry::viscometerControl::update
         {
             os  << ' ' << set->name().c_str();
         }
-        for (const particleSet* set : suspensionSets)
+        for (const std::string& name : shareNames)
         {
-            os  << ' ' << set->name().c_str() << ".suspension";
+            os  << ' ' << name.c_str();
         }
         os  << endl;
         os.precision(10);
@@ -413,7 +415,7 @@ void Foam::slurry::viscometerControl::update
     {
         os  << ' ' << p;
     }
-    for (const scalar p : suspension)
+    for (const scalar p : shares)
     {
         os  << ' ' << p;
     }

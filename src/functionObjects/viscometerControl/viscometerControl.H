@@ -47,9 +47,11 @@ Description
       - postProcessing/viscometer/<startTime>/torque.dat: every step,
         time, speed index, target rpm, omega(t), bob torque, and the part
         of each particle set (the liquid's stress, the contacts of the
-        solids), then for a liquid that carries the solids' suspension
-        stress the part of its column that stress gives
-        ('<set>.suspension', suspensionViscosity);
+        solids, their lubrication films included), then the parts of
+        those columns that the solids' suspension stress gives: of a
+        liquid's, its mixture viscosity ('<set>.suspension',
+        suspensionViscosity); of the solids', their lubrication films
+        ('<set>.lubrication', lubricationSystem);
       - postProcessing/viscometer/<startTime>/steadyTorque.dat: one row per
         recorded speed (rpm, omega, torque, torqueStd, tStart, tEnd,
         steady, windowStart), rewritten at each record, the input of

@@ -513,9 +513,10 @@ public:
             vec3& torque
         ) const override;
 
-        bool suspensionLoadOnWall
+        bool loadPartOnWall
         (
             const word& wallName,
+            word& part,
             vec3& force,
             vec3& torque
         ) const override;

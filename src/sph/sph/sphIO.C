@@ -167,9 +167,10 @@ bool Foam::slurry::particleModels::sph::loadOnWall
 }
 
 
-bool Foam::slurry::particleModels::sph::suspensionLoadOnWall
+bool Foam::slurry::particleModels::sph::loadPartOnWall
 (
     const word& wallName,
+    word& part,
     vec3& force,
     vec3& torque
 ) const
@@ -183,6 +184,7 @@ bool Foam::slurry::particleModels::sph::suspensionLoadOnWall
     {
         if (walls[w].name() == wallName)
         {
+            part = "suspension";
             force = loads_[w].forceSuspension;
             torque = loads_[w].torqueSuspension;
             if (settings_.sector)

@@ -5,8 +5,10 @@ Usage: analyse.py runsDir outputDir
 
 Reads <runsDir>/<carrier>_<phi>/postProcessing/viscometer/0/steadyTorque.dat
 (the steady bob torque per speed, with its deviation over the window) and
-torque.dat (the parts: liquid, solids' contacts, the suspension stress in
-the liquid's viscosity), and writes <outputDir>/results.md and muR.png.
+torque.dat (the parts: liquid, solids, the suspension stress in the
+liquid's viscosity, the solids' lubrication films), and writes
+<outputDir>/results-<closure>.md and muR-<closure>.png, the closure
+(hydrodynamic or lubrication) read from the runs' constant/ files.
 
 References (mu_r = eta_suspension / eta_liquid, non-Brownian spheres):
   Einstein (1906/1911)           1 + 2.5 phi                 (phi <= 0.05)
@@ -78,6 +80,18 @@ def schedule(case):
     win = re.search(r"^\s+window\s+([0-9.e+-]+);", t, re.M)
     return (float(ramp.group(1)) if ramp else float("nan"),
             float(win.group(1)) if win else float("nan"))
+
+
+def closureOf(case):
+    """'lubrication' (the solids' films, the liquid's relative viscosity
+    law named) or 'hydrodynamic' (the law in the liquid's viscosity)"""
+    import re
+    dem = os.path.join(case, "constant/demProperties")
+    coupling = open(os.path.join(case, "constant/couplingProperties")).read()
+    law = re.search(r"^\s*relativeViscosity\s+(\w+);", coupling, re.M)
+    law = law.group(1) if law else "BoyerHydrodynamic"
+    lub = re.search(r"^lubrication\s+\{([^}]*)\}", open(dem).read(), re.M)
+    return ("lubrication", law, lub.group(1).strip()) if lub else ("hydrodynamic", law, "")
 
 
 def batchError(case, w, nBatches=8):
@@ -156,6 +170,22 @@ def main():
         capture_output=True, text=True).stdout.strip()
     date = subprocess.run(["date", "-u", "+%Y-%m-%d"], capture_output=True, text=True).stdout.strip()
 
+    solidCases = [d for (c, phi), (d, rows) in cases.items() if phi > 0]
+    closure, law, lubEntry = closureOf(solidCases[0]) if solidCases else ("hydrodynamic", "BoyerHydrodynamic", "")
+    if closure == "lubrication":
+        closureText = [
+            "The liquid carries the far field of the suspension stress (`relativeViscosity %s`)," % law,
+            "the solids their lubrication films (`lubrication { %s }` in demProperties:" % lubEntry,
+            "squeeze and shear, Jeffrey & Onishi 1984, implicit) and their DEM contacts (friction 0.5);",
+            "the near-field and contact stresses are not imposed: they come from the spheres' motion.",
+        ]
+    else:
+        closureText = [
+            "The liquid carries the suspension stress of `couplingProperties`' default",
+            "(BoyerHydrodynamic: 1 + 2.5 phi/(1 - phi/0.585)), the DEM contacts (friction 0.5) their own.",
+        ]
+    viscous = "implicit" if "implicit" in open(os.path.join(cases[("n", 0.0)][0], "constant/sphProperties")).read() else "explicit"
+
     refCase, refRows = cases[("n", 0.0)]
     ref = refRows[0]
     T0, s0 = ref[2], batchError(refCase, ref)
@@ -167,14 +197,14 @@ def main():
         "",
         "Shear cell: the sector3D narrow gap (5.9 d, Ri/Ro 0.922, periodic round and along the axis),",
         "100 um neutrally buoyant spheres at random in a Newtonian liquid of 0.004 Pa s at 48.7 rpm",
-        "(Re_p = St = 0.04); the liquid carries the suspension stress of `couplingProperties`'",
-        "default (BoyerHydrodynamic: 1 + 2.5 phi/(1 - phi/0.585)), the DEM contacts (friction 0.5) their own.",
+        "(Re_p = St = 0.04), the liquid's viscosity %s. Closure: **%s**." % (viscous, closure),
+    ] + closureText + [
         "mu_r = steady torque / the liquid's alone in the same cell; +- one standard error (batch means, 8 batches of each window).",
         "Shares: of the torque, the part that the suspension stress in the liquid's viscosity gives,",
-        "and the part of the solids' contacts with the bob.",
+        "the part of the solids' lubrication films on the bob, and of their contacts with it.",
         "",
-        "| phi | mu_r | +- | suspension share | contact share | Einstein | Batchelor-Green | Krieger-Dougherty | Boyer 2011 | closure alone | error vs reference | ramp, window [s]; measured over; state |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| phi | mu_r | +- | suspension share | lubrication share | contact share | Einstein | Batchelor-Green | Krieger-Dougherty | Boyer 2011 | Boyer's hydrodynamic part | error vs reference | ramp, window [s]; measured over; state |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     pts = []
     failures = 0
@@ -187,7 +217,8 @@ def main():
         parts = readParts(d, rows)[0]
         tot = parts["torque"]
         susp = parts.get("liquid.suspension", 0.0) / tot
-        cont = parts.get("solids", 0.0) / tot
+        lub = parts.get("solids.lubrication", 0.0) / tot
+        cont = parts.get("solids", 0.0) / tot - lub
         if phi <= 0.05:
             refName, refVal = "Einstein", einstein(phi)
             ok = abs((muR - 1) - 2.5 * phi) <= 0.10 * 2.5 * phi
@@ -207,8 +238,8 @@ def main():
         ramp, win = schedule(d)
         state = {1: "steady", 0: "not steady at maxTime", -1: "still running: mean of the last half"}[int(r[6])]
         lines.append(
-            "| %.3f | %.4f | %.4f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s | %g, %g, %.3g-%.3g s, %s |"
-            % (phi, muR, err, susp, cont, einstein(phi), batchelorGreen(phi), kriegerDougherty(phi),
+            "| %.3f | %.4f | %.4f | %.3f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s | %g, %g, %.3g-%.3g s, %s |"
+            % (phi, muR, err, susp, lub, cont, einstein(phi), batchelorGreen(phi), kriegerDougherty(phi),
                boyer(phi), boyerHydrodynamic(phi), "PASS" if ok else "FAIL", what, ramp, win, r[7], r[5], state))
         pts.append((phi, muR, err))
 
@@ -219,6 +250,10 @@ def main():
         return (math.log(r[1][2] / r[0][2]) / math.log(r[1][1] / r[0][1])
                 if len(r) >= 2 else float("nan"))
 
+    # (the law the closure imposes; the lubrication closure imposes none
+    # beyond the far field: Boyer et al.'s whole law then)
+    lawName, lawMuR = (("Boyer 2011", boyer) if closure == "lubrication"
+                       else ("BoyerHydrodynamic", boyerHydrodynamic))
     if 0.0 in pl:
         r0 = pl[0.0]
         n0 = exponent(r0)
@@ -227,11 +262,11 @@ def main():
             "## Power-law carrier (K 0.02 Pa s^n, n 0.5; 24.35 and 97.4 rpm)",
             "",
             "The suspension's n from the two torques, its K over the carrier's from the torque ratio at",
-            "each speed, against Chateau, Ovarlez & Trung (2008) with the closure's mu_r (BoyerHydrodynamic) and the measured",
+            "each speed, against Chateau, Ovarlez & Trung (2008) with %s's mu_r and the measured" % lawName,
             "Newtonian mu_r of the table above (interpolated); nan: a speed not recorded yet; a speed",
             "still running when analysed is the mean of the last half of its steps after the ramp (*).",
             "",
-            "| phi | n | n of the carrier run | K(phi)/K at 24.35 | at 97.4 | Chateau (the closure's mu_r) | Chateau (measured Newtonian mu_r) |",
+            "| phi | n | n of the carrier run | K(phi)/K at 24.35 | at 97.4 | Chateau (%s's mu_r) | Chateau (measured Newtonian mu_r) |" % lawName,
             "|---|---|---|---|---|---|---|",
         ]
         for phi in sorted(pl):
@@ -244,10 +279,11 @@ def main():
             meas = np.interp(phi, [0] + [p[0] for p in pts], [1] + [p[1] for p in pts]) if pts else float("nan")
             star = "*" if any(x[6] == -1 for x in r) else ""
             lines.append("| %.2f%s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |"
-                         % (phi, star, n, n0, k1, k2, chateau(phi, 0.5, boyerHydrodynamic(phi)), chateau(phi, 0.5, meas)))
+                         % (phi, star, n, n0, k1, k2, chateau(phi, 0.5, lawMuR(phi)), chateau(phi, 0.5, meas)))
             print("power law phi %.2f: n %.4f (carrier run %.4f), K ratio %.4f / %.4f" % (phi, n, n0, k1, k2))
 
-    open(os.path.join(outDir, "results.md"), "w").write("\n".join(lines) + "\n")
+    resultsFile = os.path.join(outDir, "results-%s.md" % closure)
+    open(resultsFile, "w").write("\n".join(lines) + "\n")
 
     try:
         import matplotlib
@@ -259,20 +295,21 @@ def main():
         ax.plot(p[p < 0.3], batchelorGreen(p[p < 0.3]), "k--", label="Batchelor & Green")
         ax.plot(p, kriegerDougherty(p), "b-", label="Krieger & Dougherty (0.58)")
         ax.plot(p, [boyer(x) for x in p], "r-", label="Boyer et al. 2011")
-        ax.plot(p, boyerHydrodynamic(p), "r:", label="closure (Boyer, hydrodynamic)")
+        ax.plot(p, boyerHydrodynamic(p), "r:", label="Boyer's hydrodynamic part")
         if pts:
             a = np.array(pts)
-            ax.errorbar(a[:, 0], a[:, 1], yerr=a[:, 2], fmt="o", color="g", label="slurryFoam")
+            ax.errorbar(a[:, 0], a[:, 1], yerr=a[:, 2], fmt="o", color="g",
+                        label="slurryFoam (%s closure)" % closure)
         ax.set_yscale("log")
         ax.set_xlabel("solids volume fraction phi")
         ax.set_ylabel("relative viscosity mu_r")
         ax.set_ylim(0.9, 100)
         ax.legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(os.path.join(outDir, "muR.png"), dpi=120)
+        fig.savefig(os.path.join(outDir, "muR-%s.png" % closure), dpi=120)
     except ImportError:
-        print("SKIP: no matplotlib, muR.png not written")
-    print("results:", os.path.join(outDir, "results.md"))
+        print("SKIP: no matplotlib, muR-%s.png not written" % closure)
+    print("results:", resultsFile)
     return 1 if failures else 0
 
 

@@ -143,6 +143,7 @@ Foam::slurry::particleModels::dem::dem
 void Foam::slurry::particleModels::dem::start()
 {
     time_ = context_.runTime.value();
+    startLubrication();
     initialiseParticles();
     if (sector_)
     {
@@ -212,6 +213,7 @@ void Foam::slurry::particleModels::dem::evolve
     }
     stepLoad_.assign(walls_.size(), wallLoad());
     stepSamples_ = 0;
+    lubrication_.beginStep(walls_.size());
     const scalar h = dt/n;
     for (label s = 0; s < n; ++s)
     {
@@ -293,9 +295,50 @@ bool Foam::slurry::particleModels::dem::loadOnWall
             const double s = stepSamples_ > 0 ? 1.0/stepSamples_ : 0;
             force = w < stepLoad_.size() ? vec3(s*stepLoad_[w].force) : vec3::Zero();
             torque = w < stepLoad_.size() ? vec3(s*stepLoad_[w].torque) : vec3::Zero();
+            if (w < lubrication_.wallLoads.size())
+            {
+                // (the films' drag, the mean of the DEM steps)
+                force += lubrication_.meanForce(w);
+                torque += lubrication_.meanTorque(w);
+            }
             if (sector_)
             {
                 // (the whole wall)
+                sector_->wholeRingLoad(force, torque);
+            }
+            return true;
+        }
+    }
+    return false;
+}
+
+
+bool Foam::slurry::particleModels::dem::loadPartOnWall
+(
+    const word& wallName,
+    word& part,
+    vec3& force,
+    vec3& torque
+) const
+{
+    if (!lubrication_.active())
+    {
+        return false;
+    }
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+    {
+        if (walls_[w]->name() == wallName)
+        {
+            part = "lubrication";
+            force = vec3::Zero();
+            torque = vec3::Zero();
+            if (w < lubrication_.wallLoads.size())
+            {
+                force = lubrication_.meanForce(w);
+                torque = lubrication_.meanTorque(w);
+            }
+            if (sector_)
+            {
                 sector_->wholeRingLoad(force, torque);
             }
             return true;

@@ -19,19 +19,17 @@ Description
     translate with time-varying speeds (wallMotion).
 
     Contact search: a Verlet list of the pairs within a skin
-    (pairContactList), evaluated a SIMD pack at a time, its sums the same
-    for any thread count and over restarts, bit for bit; contact histories
-    are kept by particle id (demSearch.C, demSweeps.C).
-
-    Memory order: the solver's sorting by cell, or the model's own
-    reordering every reorderInterval DEM steps (demSearch.C).
-
-    Integration: velocity Verlet (kick-drift-kick), solver steps split
-    into DEM steps (demIntegration.C).
-
-    Time-step limit: from the Rayleigh step and the Hertz contact time,
-    printed at the start with a warning when the DEM step exceeds it
+    (pairContactList), evaluated a SIMD pack at a time, bit for bit the
+    same for any thread count and over restarts; histories kept by
+    particle id; memory in the solver's cell order or the model's own
+    (reorderInterval) (demSearch.C, demSweeps.C).  Integration: velocity
+    Verlet, solver steps split into DEM steps (demIntegration.C), whose
+    limit comes from the Rayleigh step and the Hertz contact time
     (demTimeStep.C).
+
+    Lubrication (optional, 'lubrication'; lubricationSettings.H): the
+    near-field films of the liquid between spheres and between spheres
+    and walls, integrated implicitly in every DEM step (demLubrication.C).
 
     Coupled two-way, the drag is exchanged semi-implicitly with the
     liquid round each sphere (demIntegration.C).
@@ -92,6 +90,7 @@ Usage
         reorderOrder    cell;       // optional: cell | hilbert
         maxOverlap      0.1;        // optional
         wallLoads       { writeInterval 10; }   // optional [solver steps]
+        lubrication     { hOuter 0.2; }         // optional (lubricationSettings.H)
 
         walls
         {
@@ -99,21 +98,11 @@ Usage
         }
     \endverbatim
 
-    \table
-        Property        | Description                          | Required | Default
-        subSteps        | DEM steps per solver step, or auto   | no       | auto
-        timeStep.rayleighFraction | largest step / Rayleigh step | no     | 0.3
-        timeStep.stepsPerContact  | fewest steps per Hertz contact | no   | 20
-        timeStep.impactVelocity   | speed for the contact time [m/s] | no | see above
-        skin            | Verlet-list skin [m]                 | no       | 0.1 d_max
-        reorderInterval | DEM steps between reorderings by the model (0: never, the solver's sortInterval sorts) | no | 0
-        reorderOrder    | cell (row-major cell order) or hilbert | no | cell
-        maxOverlap      | overlap/radius that stops the run    | no       | 0.1
-        wallLoads.writeInterval | solver steps between lines   | no       | 1
-        walls           | dictionary of walls (demWall.H)      | no       | none
-        \<set\>.material | material of particles without one  | no       | first with a density
-        \<set\>.radius  | radius of particles without one [m]  | no       |
-    \endtable
+    Every entry but the materials is optional; subSteps auto, rayleighFraction
+    0.3, stepsPerContact 20, skin 0.1 d_max (plus the lubrication's reach),
+    reorderInterval 0 (the solver's sortInterval sorts), reorderOrder cell,
+    maxOverlap 0.1, wallLoads.writeInterval 1, no walls, no lubrication;
+    a set's material the first with a density.
 
     Fields of the set: radius [m] and material (index into 'materials',
     int64) from the start state (fillParticles: scalarFields { radius
@@ -149,6 +138,7 @@ SourceFiles
 #include "wallContactList.H"
 #include "sectorImages.H"
 #include "cellLinkedList.H"
+#include "lubricationState.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
 
@@ -311,6 +301,10 @@ private:
 
         //- DEM steps of the run (checkpointed: reorderings count from it)
         std::uint64_t nDemSteps_;
+
+        //- The lubrication forces (none without the entry) and the last
+        //  step's outcome (demLubrication.C)
+        granular::lubricationState lubrication_;
         std::unique_ptr<OFstream> loadFile_;
         std::unique_ptr<OFstream> contactFile_;
 
@@ -420,12 +414,7 @@ private:
 
             //- A particle wrapped by k sector angles in a drift: its
             //  vectors (fields of turningFields()) turned with it
-            void turnParticle
-            (
-                const std::size_t i,
-                const int k,
-                const std::vector<vec3*>& fields
-            );
+            void turnParticle(std::size_t i, int k, const std::vector<vec3*>& fields);
 
             //- After a drift in which particles wrapped: their contact
             //  histories re-keyed and turned
@@ -434,6 +423,18 @@ private:
             //- At the step's end: the step's mean fluid force back into
             //  the frame of its start (where the coupling spreads it)
             void turnDragToStepStart();
+
+
+        // Lubrication (demLubrication.C)
+
+            //- Read 'lubrication' (at the start: the coupling is known)
+            void startLubrication();
+
+            //- The implicit lubrication step over the DEM step h
+            void lubricate(const scalar h);
+
+            //- The list's skin less the reach of the lubrication forces
+            double contactSkin() const { return skin_ - lubrication_.reach(Rmax_); }
 
 
         // Integration (demIntegration.C)
@@ -486,11 +487,12 @@ private:
                 vec3& Tp
             ) const;
 
-            //- The contacts of particle p with its candidate walls
-            //  appended to buf
+            //- The contacts of particle p at xp, as a sphere of radius R,
+            //  with its candidate walls appended to buf
             void findWallContacts
             (
-                const particleArrays& a,
+                const vec3& xp,
+                const double R,
                 const std::size_t p,
                 std::vector<granular::wallContactRecord>& buf,
                 std::vector<std::int32_t>& tris,
@@ -518,11 +520,7 @@ private:
             double deepestContact(std::string& where) const;
 
             //- A new file postProcessing/<set><kind>/<startTime>/<file>
-            std::unique_ptr<OFstream> postProcessingFile
-            (
-                const word& kind,
-                const word& file
-            ) const;
+            std::unique_ptr<OFstream> postProcessingFile(const word& kind, const word& file) const;
 
             void writePostProcessing(const scalar t);
             void writeWallLoads(const scalar t);
@@ -572,11 +570,12 @@ public:
         std::vector<particleSet*> stateSets() override;
         void saveState(std::map<std::string, double>& s) const override;
         void restoreState(const std::map<std::string, double>& s) override;
-        bool loadOnWall
+        bool loadOnWall(const word& wall, vec3& force, vec3& torque) const override;
+
+        //- The part of the loads that the lubrication films give
+        bool loadPartOnWall
         (
-            const word& wallName,
-            vec3& force,
-            vec3& torque
+            const word& wall, word& part, vec3& force, vec3& torque
         ) const override;
         void wallSurfaces
         (

@@ -164,13 +164,22 @@ bool Foam::slurry::particleModels::dem::kickAndDrift
     int* wrapped = wrapped_.data();
     bool anyWrapped = false;
 
+    #pragma omp parallel for schedule(static) if(n >= parallelThreshold)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        v[i] += (hh*im[i])*F[i];
+        w[i] += (hh*iI[i])*T[i];
+    }
+
+    // The lubrication films act on the velocities the particles drift
+    // with (implicitly: the step of the films' relaxation is stable)
+    lubricate(h);
+
     // The force sums start again from gravity and the fluid forces
     double maxDisp2 = 0;
     #pragma omp parallel for schedule(static) reduction(max:maxDisp2) reduction(||:anyWrapped) if(n >= parallelThreshold)
     for (std::size_t i = 0; i < n; ++i)
     {
-        v[i] += (hh*im[i])*F[i];
-        w[i] += (hh*iI[i])*T[i];
         sum[i].F = m[i]*g;
         sum[i].T.setZero();
         if (fl.beta)
@@ -240,7 +249,7 @@ void Foam::slurry::particleModels::dem::step(const scalar t1, const scalar h)
     // sweep has begun to evaluate stays evaluated until the next build)
     const double dMax = std::sqrt(maxDisp2);
     maxDisplacement_ = max(maxDisplacement_, dMax);
-    bool rebuildNow = 2*dMax > skin_;
+    bool rebuildNow = 2*dMax > contactSkin();
     if (anyWrapped)
     {
         // (the images and the pairs across the seams change)

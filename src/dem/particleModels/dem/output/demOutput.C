@@ -113,6 +113,11 @@ double Foam::slurry::particleModels::dem::deepestContact
 
 std::string Foam::slurry::particleModels::dem::check() const
 {
+    if (!lubrication_.failure.empty())
+    {
+        return lubrication_.failure;
+    }
+
     // The sweep's largest overlap over the smallest radius bounds every
     // ratio: only then search
     if (!(max(maxPairOverlap_/Rmin_, maxWallRatio_) > settings_.maxOverlap))
@@ -326,6 +331,10 @@ void Foam::slurry::particleModels::dem::writeInfo(Ostream& os) const
     }
     writeSearchInfo(os);
     writeTimeStepInfo(os);
+    if (lubrication_.active())
+    {
+        lubrication_.settings->writeInfo(os);
+    }
     os  << "    maxOverlap          " << settings_.maxOverlap << nl
         << "    post-processing     every " << settings_.loadInterval << " steps"
         << nl

@@ -98,7 +98,18 @@ void Foam::slurry::particleModels::dem::sizeSearch()
         Rmin_ = Rmax_ = max(settings_.defaultRadius, SMALL);
     }
 
-    skin_ = settings_.skin > 0 ? settings_.skin : 0.2*Rmax_;
+    // (with lubrication the list holds the pairs within its reach too)
+    const double reach = lubrication_.reach(Rmax_);
+    skin_ = settings_.skin > 0 ? settings_.skin : 0.2*Rmax_ + reach;
+    if (!(skin_ > 1.5*reach))
+    {
+        FatalIOErrorInFunction(demDict_)
+            << "Entry 'skin' in dictionary " << demDict_.name() << ": "
+            << skin_ << " m is too thin for the lubrication's reach of "
+            << reach << " m (hOuter times the largest radius): give at"
+            << " least " << 1.5*reach << " m, or leave it out" << nl
+            << exit(FatalIOError);
+    }
 
     // Cells at least 2 Rmax + skin wide, enlarged in a large, sparse
     // domain so that the stencils stay small

@@ -199,7 +199,7 @@ Foam::slurry::granular::demSettings::demSettings
         const word w :
         {
             "subSteps", "timeStep", "skin", "reorderInterval", "reorderOrder",
-            "maxOverlap", "wallLoads", "walls"
+            "maxOverlap", "wallLoads", "walls", "lubrication"
         }
     )
     {

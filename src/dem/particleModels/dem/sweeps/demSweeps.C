@@ -369,21 +369,21 @@ void Foam::slurry::particleModels::dem::gatherPairs
 
 void Foam::slurry::particleModels::dem::findWallContacts
 (
-    const particleArrays& a,
+    const vec3& xp,
+    const double Rp,
     const std::size_t p,
     std::vector<granular::wallContactRecord>& buf,
     std::vector<std::int32_t>& tris,
     std::vector<surfaceContact>& found
 ) const
 {
-    const double Rp = a.R[p];
     std::size_t c = candStart_[p];
     const std::size_t ce = candStart_[p + 1];
     while (c < ce)
     {
         const std::int32_t wi = cands_[c].wall;
         const granular::demWall& W = *walls_[wi];
-        const vec3 x0 = toReference(wi, a.x[p]);
+        const vec3 x0 = toReference(wi, xp);
         found.clear();
         if (!W.isSurface())
         {
@@ -539,7 +539,7 @@ void Foam::slurry::particleModels::dem::particleSweep
             if (withWalls && candStart_[p] < candStart_[p + 1])
             {
                 const std::size_t r0 = buf.size();
-                findWallContacts(a, p, buf, tris, found);
+                findWallContacts(a.x[p], a.R[p], p, buf, tris, found);
                 const std::size_t nr = buf.size() - r0;
                 if (nr && inheriting)
                 {

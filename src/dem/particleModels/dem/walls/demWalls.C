@@ -85,7 +85,7 @@ bool Foam::slurry::particleModels::dem::wallsNeedRebuild
                 pose_[wi], poseBuild_[wi], lever_[wi]
             );
         }
-        rebuildNow = rebuildNow || (dMax + dWall > skin_);
+        rebuildNow = rebuildNow || (dMax + dWall > contactSkin());
     }
     return rebuildNow;
 }
