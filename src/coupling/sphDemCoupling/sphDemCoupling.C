@@ -266,6 +266,7 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
         // momentum the sphere gains)
         solids_.add<double>("fluidDensity", noFlags, 0.0);
     }
+    warnDoubleCounting();
     if (suspensionStress())
     {
         // (the sph model mixes its viscosity from them; restart: the drag

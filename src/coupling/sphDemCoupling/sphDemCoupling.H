@@ -200,6 +200,10 @@ private:
         //- The kernel's fill at the fluid particles
         void kernelFill();
 
+        //- A warning when the solids' lubrication and the liquid's law
+        //  both hold the near field
+        void warnDoubleCounting() const;
+
 
 public:
 

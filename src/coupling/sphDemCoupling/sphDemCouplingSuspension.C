@@ -6,7 +6,8 @@ Description
     fluid particle, phi_a = (1 - eps_a)/S_a over the kernel's fill S_a
     (wallCorrection; else 1 - eps_a), and from it the relative viscosity
     and the carrier's shear-rate factor that the sph model mixes its
-    viscosity from (suspensionViscosity, mixtureViscosity.H).
+    viscosity from (suspensionViscosity, mixtureViscosity.H); the warning
+    when the solids' lubrication would count the near field twice.
 
 \*---------------------------------------------------------------------------*/
 
@@ -105,6 +106,39 @@ void Foam::slurry::sphDemCoupling::suspensionFactors()
         fluid_.get(fields::relativeViscosity).begin(),
         fluid_.get(fields::shearRateFactor).begin()
     );
+}
+
+
+void Foam::slurry::sphDemCoupling::warnDoubleCounting() const
+{
+    // The solids' lubrication films are the near field that the
+    // hydrodynamic laws hold already (their divergence at jamming)
+    const word law = suspension_.lawName();
+    if (!suspensionStress() || law == "Einstein")
+    {
+        return;
+    }
+    IOdictionary demDict
+    (
+        IOobject
+        (
+            "demProperties",
+            runTime_.constant(),
+            runTime_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    if (demDict.found("lubrication", keyType::LITERAL))
+    {
+        WarningInFunction
+            << "The solids' lubrication (" << demDict.name() << ") and the"
+            << " liquid's relativeViscosity " << law << " ("
+            << dict_.name() << ") both give the near-field stress of close"
+            << " spheres: it is counted twice. With lubrication the liquid"
+            << " takes the far field only: relativeViscosity Einstein" << endl;
+    }
 }
 
 

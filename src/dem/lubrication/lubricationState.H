@@ -17,6 +17,9 @@ Description
 #include "lubricationSettings.H"
 #include "demRecords.H"
 
+#include "messageStream.H"
+
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +47,30 @@ struct lubricationState
 
     //- Why a DEM step of the solver step failed (empty: none did)
     std::string failure;
+
+    //- Of the run: the set's name, solves, their iterations and pairs,
+    //  and the wall-clock seconds of the lubrication
+    std::string setName;
+    std::uint64_t solves = 0;
+    std::uint64_t totalIterations = 0;
+    std::uint64_t totalPairs = 0;
+    double seconds = 0;
+
+    lubricationState() = default;
+    lubricationState(const lubricationState&) = delete;
+
+    //- The run's totals in the log
+    ~lubricationState()
+    {
+        if (solves > 0)
+        {
+            Info<< "dem (" << setName.c_str() << "): lubrication, " << solves
+                << " implicit steps, " << double(totalIterations)/solves
+                << " conjugate-gradient iterations and "
+                << double(totalPairs)/solves << " pairs per step, "
+                << seconds << " s" << endl;
+        }
+    }
 
     bool active() const { return bool(settings); }
 

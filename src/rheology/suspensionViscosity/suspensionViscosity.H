@@ -112,6 +112,12 @@ public:
 
     // Member functions
 
+        //- The law's name ('none': no law)
+        word lawName() const
+        {
+            return law_.valid() ? law_->type() : word("none");
+        }
+
         //- True unless 'relativeViscosity none'
         bool active() const
         {

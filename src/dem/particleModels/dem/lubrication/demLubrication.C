@@ -27,6 +27,7 @@ Description
 #include "lubricationSystem.H"
 #include "inputChecks.H"
 
+#include <chrono>
 #include <sstream>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -34,6 +35,7 @@ Description
 void Foam::slurry::particleModels::dem::startLubrication()
 {
     lubrication_.settings.reset();
+    lubrication_.setName = set_.name();
     if (input::optionalSubDict(demDict_, "lubrication"))
     {
         lubrication_.settings.reset
@@ -55,6 +57,7 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
     {
         return;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     if (lubrication_.wallLoads.size() != walls_.size())
     {
         lubrication_.beginStep(walls_.size());
@@ -163,6 +166,9 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
     lubrication_.wallLinks = r.wallLinks;
     lubrication_.iterations = r.solve.iterations;
     ++lubrication_.samples;
+    ++lubrication_.solves;
+    lubrication_.totalIterations += std::uint64_t(r.solve.iterations);
+    lubrication_.totalPairs += r.pairs;
     if (!r.solve.converged && lubrication_.failure.empty())
     {
         std::ostringstream os;
@@ -190,6 +196,10 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
         lubrication_.wallLoads[l.wall].force += f;
         lubrication_.wallLoads[l.wall].torque += (l.point - centre).cross(f);
     }
+    lubrication_.seconds += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
 }
 
 
