@@ -4,7 +4,8 @@
 Description
     The linearOperator as an Eigen matrix-free operand (Eigen's
     "matrix-free solvers" pattern: an EigenBase with a product
-    implementation), and a Jacobi preconditioner from its diagonal.
+    implementation), and a Jacobi preconditioner from its diagonal (or the
+    operator's own).
 
 \*---------------------------------------------------------------------------*/
 
@@ -79,10 +80,12 @@ public:
 };
 
 
-//- The inverse of the operator's diagonal
+//- The inverse of the operator's diagonal, or the operator's own
+//  preconditioner
 class jacobiPreconditioner
 {
     Eigen::VectorXd inverseDiagonal_;
+    const Foam::slurry::linearOperator* own_ = nullptr;
 
 public:
 
@@ -107,6 +110,11 @@ public:
 
     jacobiPreconditioner& compute(const matrixFree& A)
     {
+        if (A.op().preconditions())
+        {
+            own_ = &A.op();
+            return *this;
+        }
         inverseDiagonal_.resize(A.rows());
         A.op().diagonal(inverseDiagonal_.data());
         inverseDiagonal_ = inverseDiagonal_.cwiseInverse();
@@ -116,6 +124,13 @@ public:
     template<class Rhs>
     Eigen::VectorXd solve(const Rhs& b) const
     {
+        if (own_)
+        {
+            const Eigen::VectorXd r(b);
+            Eigen::VectorXd z(r.size());
+            own_->precondition(r.data(), z.data());
+            return z;
+        }
         return inverseDiagonal_.cwiseProduct(b);
     }
 

@@ -7,7 +7,8 @@ Class
 Description
     A symmetric positive definite linear operator on n doubles, applied
     without its matrix (conjugateGradientSolver): y = A x and the diagonal
-    of A.  Free of OpenFOAM.
+    of A, or a preconditioner of its own (a block-diagonal one, say).
+    Free of OpenFOAM.
 
 \*---------------------------------------------------------------------------*/
 
@@ -39,6 +40,13 @@ public:
 
     //- The diagonal of A
     virtual void diagonal(double* d) const = 0;
+
+    //- Whether the operator gives its own preconditioner (else the
+    //  solver's is Jacobi, from the diagonal)
+    virtual bool preconditions() const { return false; }
+
+    //- z = P^-1 r for the operator's own preconditioner P
+    virtual void precondition(const double* r, double* z) const {}
 };
 
 

@@ -66,7 +66,6 @@ inline constexpr fieldKey<double> kernelFill{"couplingKernelFill"};       // [-]
 // The coupling: on the solids
 inline constexpr fieldKey<vec3> fluidVelocity{"fluidVelocity"};    // [m/s]
 inline constexpr fieldKey<double> fluidDensity{"fluidDensity"};    // [kg/m^3]
-inline constexpr fieldKey<double> fluidViscosity{"fluidViscosity"}; // [Pa s]
 inline constexpr fieldKey<double> dragCoefficient{"dragCoefficient"}; // [kg/s]
 inline constexpr fieldKey<vec3> dragForce{"dragForce"};            // [N]
 inline constexpr fieldKey<vec3> fluidForce{"fluidForce"};          // [N]

@@ -252,9 +252,6 @@ Foam::slurry::sphDemCoupling::sphDemCoupling
     solids_.add<vec3>("dragForce", outputAndRestart, vec3::Zero());
     solids_.add<vec3>("fluidForceLast", restart, vec3::Zero());
     solids_.add<double>("fluidFraction", output, 1.0);
-    // (the carrier's apparent viscosity at the solids, which their
-    // lubrication reads: set before every solids' step)
-    solids_.add(fields::fluidViscosity, noFlags, 0.0);
     if (mode_ == mode::twoWay)
     {
         fluid_.add<double>("fluidFraction", output, 1.0);
@@ -406,7 +403,6 @@ void Foam::slurry::sphDemCoupling::beforeStep()
     double* beta = solids_.get<double>("dragCoefficient").begin();
     vec3* uAt = solids_.get<vec3>("fluidVelocity").begin();
     double* epsAt = solids_.get<double>("fluidFraction").begin();
-    double* muAt = solids_.get(fields::fluidViscosity).begin();
     double* rhoAt =
         (mode_ == mode::twoWay)
       ? solids_.get<double>("fluidDensity").begin()
@@ -452,7 +448,6 @@ void Foam::slurry::sphDemCoupling::beforeStep()
                     beta[i] = 0;
                     uAt[i].setZero();
                     epsAt[i] = 1;
-                    muAt[i] = 0;
                     if (rhoAt)
                     {
                         rhoAt[i] = 0;
@@ -484,7 +479,6 @@ void Foam::slurry::sphDemCoupling::beforeStep()
 
                 Fp[i] = -V[i]*gradP;
                 epsAt[i] = eps;
-                muAt[i] = mu;
                 if (rhoAt)
                 {
                     rhoAt[i] = rho;

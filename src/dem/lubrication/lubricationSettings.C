@@ -79,9 +79,9 @@ void Foam::slurry::granular::lubricationSettings::writeInfo(Ostream& os) const
     os  << "    lubrication         squeeze and shear, hInner "
         << cutoffs.inner << ", hOuter " << cutoffs.outer
         << " (of the smaller radius), viscosity ";
-    if (std::isnan(viscosity))
+    if (rheology)
     {
-        os  << "the coupled liquid's";
+        os  << "the coupled liquid's at the films' shear rate";
     }
     else
     {

@@ -10,11 +10,13 @@ Description
     in the liquid round them (lubricationResistance.H, lubricationSystem.H).
 
     The liquid's viscosity: a set coupled to an SPH liquid takes the
-    carrier's apparent viscosity at the sphere from the coupling (the
-    rheology model at the liquid's shear rate there, amplified as the
-    suspension stress amplifies it, interpolated to the sphere; for a
-    pair the mean of the two); an uncoupled set (spheres in a liquid the
-    run does not simulate) takes 'viscosity'.
+    liquid's rheology (constant/rheologyProperties) at the film's own
+    shear rate, the slip of its surfaces over its gap |u_c|/(h + delta)
+    at the start of the DEM step (a shear-thinning film between spheres
+    that close in on each other is much thinner than the bulk; the
+    Newtonian resistance with the film's apparent viscosity, an
+    estimate); an uncoupled set (spheres in a liquid the run does not
+    simulate) takes the constant 'viscosity'.
 
 Usage
     constant/demProperties:
@@ -38,7 +40,10 @@ SourceFiles
 #define slurry_granular_lubricationSettings_H
 
 #include "lubricationResistance.H"
+#include "rheologyModel.H"
 #include "dictionary.H"
+
+#include <memory>
 
 namespace Foam
 {
@@ -55,9 +60,19 @@ struct lubricationSettings
 {
     lubricationCutoffs cutoffs;
 
-    //- The liquid's viscosity of an uncoupled set [Pa s] (NaN: from the
-    //  coupling)
+    //- The liquid's viscosity of an uncoupled set [Pa s] (NaN: the
+    //  coupled liquid's rheology)
     double viscosity;
+
+    //- The coupled liquid's rheology (constant/rheologyProperties), at
+    //  the films' own shear rate (null: 'viscosity')
+    std::shared_ptr<const rheologyModel> rheology;
+
+    //- The films' viscosity at the shear rate gammaDot [Pa s]
+    double filmViscosity(const double gammaDot) const
+    {
+        return rheology ? rheology->viscosity(gammaDot) : viscosity;
+    }
 
     double tolerance = 1e-6;
     int maxIterations = 1000;

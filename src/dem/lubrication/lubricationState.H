@@ -15,6 +15,7 @@ Description
 #define slurry_granular_lubricationState_H
 
 #include "lubricationSettings.H"
+#include "lubricationSystem.H"
 #include "demRecords.H"
 
 #include "messageStream.H"
@@ -34,6 +35,9 @@ namespace granular
 struct lubricationState
 {
     std::unique_ptr<lubricationSettings> settings;
+
+    //- The implicit step's system (its storage kept between steps)
+    lubricationSystem system;
 
     //- Sums over the DEM steps of the solver step of the films' force and
     //  torque on every wall, and their number

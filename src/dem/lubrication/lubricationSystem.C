@@ -4,6 +4,7 @@
 
 #include "lubricationSystem.H"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -138,7 +139,78 @@ void Foam::slurry::granular::lubricationSystem::addResistance
 }
 
 
+void Foam::slurry::granular::lubricationSystem::factorBlocks()
+{
+    typedef Eigen::Matrix<double, 6, 6> block;
+    std::vector<block>& A = block_;
+    A.assign(n_, block::Zero());
+    for (std::size_t i = 0; i < n_; ++i)
+    {
+        A[i].topLeftCorner<3, 3>().diagonal().setConstant(mass_[i]);
+        A[i].bottomRightCorner<3, 3>().diagonal().setConstant(inertia_[i]);
+    }
+
+    // A sphere's block of B^T K B, summed over its films: B_s = [V, l [n x] W]
+    // (V = W = I for i; V = -Q, W = Q for a j seen through the turn Q),
+    // K(n) = X n n + Y (I - n n)
+    const auto add = [&]
+    (
+        const std::size_t i,
+        const lubricationCoefficients& c,
+        const lubVec& n,
+        const double l,
+        const lubMat& V,
+        const lubMat& W
+    )
+    {
+        const lubMat K =
+            c.squeeze*n*n.transpose()
+          + c.shear*(lubMat::Identity() - n*n.transpose());
+        lubMat N;
+        N <<     0, -n[2],  n[1],
+              n[2],     0, -n[0],
+             -n[1],  n[0],     0;
+        Eigen::Matrix<double, 3, 6> B;
+        B.leftCols<3>() = V;
+        B.rightCols<3>() = l*N*W;
+        A[i] += dt_*B.transpose()*K*B;
+    };
+    const lubMat I = lubMat::Identity();
+    for (const lubricationPair& p : *pairs_)
+    {
+        const lubMat Q = p.turn >= 0 ? (*turns_)[p.turn] : I;
+        add(p.i, p.c, p.n, p.ai, I, I);
+        add(p.j, p.c, p.n, p.aj, -Q, Q);
+    }
+    for (const lubricationWallLink& l : *walls_)
+    {
+        add(l.i, l.c, l.n, l.a, I, I);
+    }
+
+    blockFactor_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i)
+    {
+        blockFactor_[i].compute(A[i]);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::slurry::granular::lubricationSystem::precondition
+(
+    const double* r,
+    double* z
+) const
+{
+    typedef Eigen::Matrix<double, 6, 1> vec6;
+    for (std::size_t i = 0; i < n_; ++i)
+    {
+        Eigen::Map<vec6>(z + 6*i) =
+            blockFactor_[i].solve(Eigen::Map<const vec6>(r + 6*i));
+    }
+}
+
 
 void Foam::slurry::granular::lubricationSystem::apply
 (
@@ -188,7 +260,7 @@ Foam::slurry::granular::lubricationSystem::solve
     const std::size_t n,
     const double dt,
     const double* mass,
-    const double* inertia,
+    const double* inverseInertia,
     const std::vector<lubricationPair>& pairs,
     const std::vector<lubricationWallLink>& walls,
     const std::vector<lubMat>& turns,
@@ -197,14 +269,6 @@ Foam::slurry::granular::lubricationSystem::solve
     lubVec* w
 )
 {
-    n_ = n;
-    dt_ = dt;
-    mass_ = mass;
-    inertia_ = inertia;
-    pairs_ = &pairs;
-    walls_ = &walls;
-    turns_ = &turns;
-
     result r;
     r.pairs = pairs.size();
     r.wallLinks = walls.size();
@@ -214,36 +278,79 @@ Foam::slurry::granular::lubricationSystem::solve
         return r;
     }
 
-    // The right-hand side -dt B^T C (B U* - u_w)
-    std::vector<double> U(6*n), b(6*n, 0.0), dU(6*n, 0.0);
-    for (std::size_t i = 0; i < n; ++i)
+    // The system of the spheres with a film only (the others' rows are
+    // their masses alone, their right-hand side zero): local indices
+    localOf_.resize(n, -1);
+    global_.clear();
+    const auto local = [&](const std::uint32_t i)
     {
-        for (int k = 0; k < 3; ++k)
+        if (localOf_[i] < 0)
         {
-            U[6*i + k] = v[i][k];
-            U[6*i + 3 + k] = w[i][k];
+            localOf_[i] = std::int32_t(global_.size());
+            global_.push_back(i);
+        }
+        return std::uint32_t(localOf_[i]);
+    };
+    localPairs_.assign(pairs.begin(), pairs.end());
+    for (lubricationPair& p : localPairs_)
+    {
+        p.i = local(p.i);
+        p.j = local(p.j);
+    }
+    localWalls_.assign(walls.begin(), walls.end());
+    for (lubricationWallLink& l : localWalls_)
+    {
+        l.i = local(l.i);
+    }
+    const std::size_t m = global_.size();
+    localMass_.resize(m);
+    localInertia_.resize(m);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+        localMass_[k] = mass[global_[k]];
+        localInertia_[k] = 1/inverseInertia[global_[k]];
+    }
+    n_ = m;
+    dt_ = dt;
+    mass_ = localMass_.data();
+    inertia_ = localInertia_.data();
+    pairs_ = &localPairs_;
+    walls_ = &localWalls_;
+    turns_ = &turns;
+
+    // The right-hand side -dt B^T C (B U* - u_w)
+    std::vector<double> U(6*m), b(6*m, 0.0), dU(6*m, 0.0);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+        for (int c = 0; c < 3; ++c)
+        {
+            U[6*k + c] = v[global_[k]][c];
+            U[6*k + 3 + c] = w[global_[k]][c];
         }
     }
     addResistance(U.data(), -dt, b.data());
-    for (const lubricationWallLink& l : walls)
+    for (const lubricationWallLink& l : localWalls_)
     {
         const lubVec g = dt*resist(l.c, l.n, l.uWall);
         addAt(b.data(), 6*l.i, g);
         addAt(b.data(), 6*l.i + 3, -l.a*l.n.cross(g));
     }
 
+    factorBlocks();
     r.solve = solver.solve(*this, b.data(), dU.data());
 
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < m; ++k)
     {
-        const lubVec dv = at(dU.data(), 6*i);
+        const std::uint32_t i = global_[k];
+        const lubVec dv = at(dU.data(), 6*k);
         const double vi = v[i].norm();
         if (vi > 0)
         {
             r.largestChange = std::max(r.largestChange, dv.norm()/vi);
         }
         v[i] += dv;
-        w[i] += at(dU.data(), 6*i + 3);
+        w[i] += at(dU.data(), 6*k + 3);
+        localOf_[i] = -1;
     }
     return r;
 }

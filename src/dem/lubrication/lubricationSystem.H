@@ -23,8 +23,11 @@ Description
 
     (M the masses and moments of inertia, U* the velocities after the
     step's contacts, gravity and drag, u_w the walls' surface velocities)
-    is symmetric positive definite, solved matrix-free by Jacobi-
-    preconditioned conjugate gradients (conjugateGradientSolver).  The
+    is symmetric positive definite, solved matrix-free by conjugate
+    gradients (conjugateGradientSolver) preconditioned with the inverses
+    of the spheres' 6 x 6 blocks (translation and spin, which a film's
+    shear couples: point Jacobi needed tens of iterations where the
+    blocks need a few).  The
     resistance diverges as 1/h (squeeze), so an explicit force would need
     steps of m h/(6 pi mu a^2); implicitly any step is stable and the
     relative velocity of a close pair relaxes instead of reversing.
@@ -50,6 +53,7 @@ SourceFiles
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/Cholesky>
 #include <cstdint>
 #include <vector>
 
@@ -119,6 +123,22 @@ class lubricationSystem
         const std::vector<lubricationWallLink>* walls_;
         const std::vector<lubMat>* turns_;
 
+        //- The 6 x 6 blocks of every sphere (its translation and spin)
+        //  and their Cholesky factors: the block-Jacobi preconditioner,
+        //  exact for a sphere whose only film is a wall's
+        std::vector<Eigen::Matrix<double, 6, 6>> block_;
+        std::vector<Eigen::LLT<Eigen::Matrix<double, 6, 6>>> blockFactor_;
+
+        //- The spheres with a film: their indices (global_), the local
+        //  index of every sphere (-1: none), their films, masses and
+        //  moments of inertia (kept between steps: no allocation)
+        std::vector<std::uint32_t> global_;
+        std::vector<std::int32_t> localOf_;
+        std::vector<lubricationPair> localPairs_;
+        std::vector<lubricationWallLink> localWalls_;
+        std::vector<double> localMass_;
+        std::vector<double> localInertia_;
+
 
     // Private member functions
 
@@ -130,6 +150,9 @@ class lubricationSystem
 
         //- y += s B^T C (B x) (x, y stacked)
         void addResistance(const double* x, const double s, double* y) const;
+
+        //- The factors of the diagonal blocks of M + dt B^T C B
+        void factorBlocks();
 
 
 public:
@@ -160,16 +183,21 @@ public:
 
         void diagonal(double* d) const override;
 
+        //- Block Jacobi (the spheres' 6 x 6 blocks)
+        bool preconditions() const override { return true; }
+        void precondition(const double* r, double* z) const override;
+
         //- The step: v and w (n spheres, translations and rotations) are
         //  the velocities after the step's other forces on entry and
-        //  after the lubrication on return; mass and moment of inertia
-        //  per sphere; turns of the images
+        //  after the lubrication on return; mass and inverse moment of
+        //  inertia per sphere; turns of the images.  Only the spheres
+        //  with a film enter the solve.
         result solve
         (
             const std::size_t n,
             const double dt,
             const double* mass,
-            const double* inertia,
+            const double* inverseInertia,
             const std::vector<lubricationPair>& pairs,
             const std::vector<lubricationWallLink>& walls,
             const std::vector<lubMat>& turns,
@@ -178,7 +206,8 @@ public:
             lubVec* w
         );
 
-        //- The force on a wall's link from the velocities after solve()
+        //- The force on a wall's link (indexed as given to solve) from the
+        //  velocities after solve()
         //  (the liquid's film drags the wall with the sphere)
         lubVec wallForce
         (

@@ -119,8 +119,9 @@ TEST(lubricationSystem, squeezeIsTheBackwardEulerStepOfThePair)
     // Two spheres approaching along x: the relative velocity of one
     // backward-Euler step is u/(1 + dt X (1/m1 + 1/m2)), the momentum kept
     const double m1 = sphereMass(a), m2 = sphereMass(2*a);
-    const double mass[2] = {m1, m2};
-    const double inertia[2] = {0.4*m1*a*a, 0.4*m2*4*a*a};
+    // (a third sphere, without a film, stays out of the solve)
+    const double mass[3] = {m1, m2, m1};
+    const double invInertia[3] = {1/(0.4*m1*a*a), 1/(0.4*m2*4*a*a), 1/(0.4*m1*a*a)};
     lubricationPair p;
     p.i = 0;
     p.j = 1;
@@ -135,17 +136,19 @@ TEST(lubricationSystem, squeezeIsTheBackwardEulerStepOfThePair)
 
     for (const double dt : {1e-7, 1e-5, 1e-3})
     {
-        lubVec v[2] = {lubVec(0.01, 0, 0), lubVec(-0.02, 0, 0)};
-        lubVec w[2] = {lubVec::Zero(), lubVec::Zero()};
+        lubVec v[3] = {lubVec(0.01, 0, 0), lubVec(-0.02, 0, 0), lubVec(0.3, 0.2, 0.1)};
+        lubVec w[3] = {lubVec::Zero(), lubVec::Zero(), lubVec(1, 2, 3)};
         const lubVec P0 = m1*v[0] + m2*v[1];
         lubricationSystem sys;
-        const auto r = sys.solve(2, dt, mass, inertia, pairs, walls, turns, cg, v, w);
+        const auto r = sys.solve(3, dt, mass, invInertia, pairs, walls, turns, cg, v, w);
         ASSERT_TRUE(r.solve.converged);
         const double u0 = 0.03;
         const double exact = u0/(1 + dt*p.c.squeeze*(1/m1 + 1/m2));
         EXPECT_NEAR((v[0][0] - v[1][0])/exact, 1, 1e-9) << "dt " << dt;
         EXPECT_NEAR((m1*v[0] + m2*v[1] - P0).norm()/(m1*0.01), 0, 1e-9);
         EXPECT_EQ(w[0].norm(), 0);
+        EXPECT_EQ(v[2], lubVec(0.3, 0.2, 0.1));
+        EXPECT_EQ(w[2], lubVec(1, 2, 3));
     }
 }
 
@@ -156,7 +159,7 @@ TEST(lubricationSystem, shearDissipatesAndKeepsAngularMomentum)
     // the origin, with the spins) are kept, the kinetic energy falls
     const double m = sphereMass(a);
     const double I = 0.4*m*a*a;
-    const double mass[2] = {m, m}, inertia[2] = {I, I};
+    const double mass[2] = {m, m}, invInertia[2] = {1/I, 1/I};
     const double h = 1e-3*a;
     const lubVec x0(0, 0, 0), x1(0, 2*a + h, 0);
     lubricationPair p;
@@ -186,7 +189,7 @@ TEST(lubricationSystem, shearDissipatesAndKeepsAngularMomentum)
     const lubVec slip0 =
         v[0] - v[1] + p.n.cross(p.ai*w[0] + p.aj*w[1]);
     lubricationSystem sys;
-    ASSERT_TRUE(sys.solve(2, 1e-4, mass, inertia, pairs, walls, turns, cg, v, w).solve.converged);
+    ASSERT_TRUE(sys.solve(2, 1e-4, mass, invInertia, pairs, walls, turns, cg, v, w).solve.converged);
     const lubVec slip = v[0] - v[1] + p.n.cross(p.ai*w[0] + p.aj*w[1]);
     EXPECT_LT(slip.norm(), 0.5*slip0.norm());
     EXPECT_NEAR((m*(v[0] + v[1])).norm(), m*lubVec(0, 0.001, 0.002).norm(), 1e-9*m);
@@ -200,7 +203,7 @@ TEST(lubricationSystem, wallFilmDragsTheWall)
     // normal velocity of one step is v/(1 + dt X/m), the wall's force is
     // the film's resistance of the sphere's velocities after the step
     const double m = sphereMass(a);
-    const double mass[1] = {m}, inertia[1] = {0.4*m*a*a};
+    const double mass[1] = {m}, invInertia[1] = {1/(0.4*m*a*a)};
     lubricationWallLink l;
     l.i = 0;
     l.wall = 0;
@@ -216,7 +219,7 @@ TEST(lubricationSystem, wallFilmDragsTheWall)
     lubVec v[1] = {lubVec(0, 0, -0.01)};
     lubVec w[1] = {lubVec::Zero()};
     lubricationSystem sys;
-    ASSERT_TRUE(sys.solve(1, dt, mass, inertia, pairs, walls, turns, cg, v, w).solve.converged);
+    ASSERT_TRUE(sys.solve(1, dt, mass, invInertia, pairs, walls, turns, cg, v, w).solve.converged);
     EXPECT_NEAR(v[0][2]/(-0.01/(1 + dt*l.c.squeeze/m)), 1, 1e-9);
     // Dragged along by the wall, the sphere both slides and rolls
     EXPECT_GT(v[0][0], 0);
@@ -231,7 +234,7 @@ TEST(lubricationSystem, imageAcrossASeamIsThePairTurned)
     // Sphere 1 seen through a turn Q by sphere 0: the same as a pair with
     // sphere 1 placed and moving where its image is
     const double m = sphereMass(a);
-    const double mass[2] = {m, m}, inertia[2] = {0.4*m*a*a, 0.4*m*a*a};
+    const double mass[2] = {m, m}, invInertia[2] = {1/(0.4*m*a*a), 1/(0.4*m*a*a)};
     const double th = 0.3;
     lubMat Q;
     Q << std::cos(th), -std::sin(th), 0,
@@ -253,12 +256,12 @@ TEST(lubricationSystem, imageAcrossASeamIsThePairTurned)
     const std::vector<lubMat> turns{Q};
     lubVec vA[2] = {v0, v1}, wA[2] = {w0, w1};
     lubricationSystem sys;
-    ASSERT_TRUE(sys.solve(2, 1e-4, mass, inertia, {p}, walls, turns, cg, vA, wA).solve.converged);
+    ASSERT_TRUE(sys.solve(2, 1e-4, mass, invInertia, {p}, walls, turns, cg, vA, wA).solve.converged);
 
     // Directly, sphere 1 turned
     p.turn = -1;
     lubVec vB[2] = {v0, Q*v1}, wB[2] = {w0, Q*w1};
-    ASSERT_TRUE(sys.solve(2, 1e-4, mass, inertia, {p}, walls, {}, cg, vB, wB).solve.converged);
+    ASSERT_TRUE(sys.solve(2, 1e-4, mass, invInertia, {p}, walls, {}, cg, vB, wB).solve.converged);
 
     // (to the solver's tolerance)
     EXPECT_NEAR((vA[0] - vB[0]).norm(), 0, 1e-8*vB[0].norm());
@@ -271,3 +274,24 @@ TEST(lubricationSystem, imageAcrossASeamIsThePairTurned)
 
 
 // ************************************************************************* //
+
+
+TEST(lubricationSettings, coupledFilmsTakeTheLiquidsRheologyAtTheirRate)
+{
+    // A coupled set: no 'viscosity'; its films take the liquid's
+    // rheology at their own shear rate (a power law: K gammaDot^(n - 1))
+    const Foam::dictionary d(Foam::IStringStream("hOuter 0.2;")());
+    lubricationSettings s(d, true);
+    const Foam::dictionary r
+    (
+        Foam::IStringStream
+        (
+            "rheologyModel powerLaw; powerLawCoeffs { K 1.49; n 0.3; gammaDotMin 1e-3; }"
+        )()
+    );
+    s.rheology.reset(Foam::slurry::rheologyModel::New(r).ptr());
+    for (const double g : {1.0, 100.0, 1e4})
+    {
+        EXPECT_NEAR(s.filmViscosity(g)/(1.49*std::pow(g, -0.7)), 1, 1e-12);
+    }
+}

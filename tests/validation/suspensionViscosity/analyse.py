@@ -128,6 +128,18 @@ def readParts(case, window):
     return parts
 
 
+def stopReason(case):
+    """The first line of a run's fatal error ('': none)"""
+    log = os.path.join(case, "log.sphDemFoam")
+    if not os.path.isfile(log):
+        return ""
+    lines = open(log).read().splitlines()
+    for k, l in enumerate(lines):
+        if "FOAM FATAL" in l:
+            return next((x.strip() for x in lines[k + 1:] if x.strip()), "")
+    return ""
+
+
 def provisional(case):
     """A case still running (no speed recorded): the mean torque over the
     last half of the steps after its ramp, as a steadyTorque.dat row with
@@ -233,10 +245,16 @@ def main():
             ok = abs(muR / refVal - 1) <= 0.25
             what = "%+.1f %% vs Boyer 2011 (25 %% allowed)" % (100 * (muR / refVal - 1))
         what += "; %+.1f %% vs Krieger-Dougherty" % (100 * (muR / kriegerDougherty(phi) - 1))
-        failures += 0 if ok else 1
-        print("%s phi %.3f: mu_r %.4f +- %.4f, %s" % ("PASS" if ok else "FAIL", phi, muR, err, what))
         ramp, win = schedule(d)
         state = {1: "steady", 0: "not steady at maxTime", -1: "still running: mean of the last half"}[int(r[6])]
+        stopped = stopReason(d)
+        if stopped and int(r[6]) == -1:
+            # (a run that stopped has no steady value to pass with)
+            state = "stopped before a steady window (%s): mean of the last half" % stopped[:160]
+            ok = False
+            what = "stopped, " + what
+        failures += 0 if ok else 1
+        print("%s phi %.3f: mu_r %.4f +- %.4f, %s" % ("PASS" if ok else "FAIL", phi, muR, err, what))
         lines.append(
             "| %.3f | %.4f | %.4f | %.3f | %.3f | %.3f | %.4f | %.4f | %.4f | %.4f | %.4f | %s %s | %g, %g, %.3g-%.3g s, %s |"
             % (phi, muR, err, susp, lub, cont, einstein(phi), batchelorGreen(phi), kriegerDougherty(phi),

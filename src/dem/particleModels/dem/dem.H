@@ -456,7 +456,8 @@ private:
             //  kick: the second half kick of the step
             void computeForces(const scalar dt, const bool kick);
 
-            //- First half kick and drift over h, the force sums started;
+            //- First half kick, lubrication and drift over h, the force
+            //  sums started;
             //  the largest squared displacement since the build, and
             //  whether a particle wrapped into the sector
             bool kickAndDrift(const scalar h, double& maxDisp2);

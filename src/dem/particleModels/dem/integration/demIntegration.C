@@ -29,7 +29,9 @@ Description
     viscous liquid blew up in 50 steps.
 
     Integration: velocity Verlet (kick-drift-kick) of translation and
-    rotation with gravity (rigidBodies.H); the damping and history
+    rotation with gravity (rigidBodies.H), the implicit step of the
+    lubrication films (demLubrication.C) between the first half kick and
+    the drift; the damping and history
     increments use the half-step velocities, as in LAMMPS' nve/sphere.
     Solid spheres: \f$ m = \tfrac43\pi R^3\rho \f$,
     \f$ I = \tfrac25 m R^2 \f$.  A solver step is split into subSteps DEM

@@ -13,9 +13,9 @@ Description
     rebuilt when a particle may have closed the skin less the reach of
     the forces (lubricationReach()).
 
-    The liquid's viscosity at a sphere: the coupling's interpolation of
-    the carrier's apparent viscosity (fields::fluidViscosity), or the
-    settings' for an uncoupled set; a pair takes the mean of its two.
+    The films' viscosity: the coupled liquid's rheology at each film's
+    shear rate, the slip of its surfaces over its regularised gap at the
+    step's start, or the settings' constant for an uncoupled set.
 
     The forces on the walls are summed per wall over the solver step (the
     film's drag of the wall): their mean is part of loadOnWall and
@@ -45,6 +45,26 @@ void Foam::slurry::particleModels::dem::startLubrication()
                 demDict_.subDict("lubrication"), coupled()
             )
         );
+        if (coupled())
+        {
+            // (the liquid's rheology, as the sph model reads it)
+            const IOdictionary rheologyDict
+            (
+                IOobject
+                (
+                    "rheologyProperties",
+                    context_.runTime.constant(),
+                    context_.runTime,
+                    IOobject::MUST_READ,
+                    IOobject::NO_WRITE,
+                    false
+                )
+            );
+            lubrication_.settings->rheology.reset
+            (
+                rheologyModel::New(rheologyDict).ptr()
+            );
+        }
     }
 }
 
@@ -65,10 +85,9 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
     const lubricationSettings& settings = *lubrication_.settings;
     const lubricationCutoffs& cut = settings.cutoffs;
     const double* R = set_.get<double>("radius").begin();
-    const double* mu =
-        coupled() ? set_.get(fields::fluidViscosity).begin() : nullptr;
-    const double muSet = settings.viscosity;
     const vec3* x = set_.position();
+    const vec3* v = set_.velocity();
+    const vec3* w = set_.get<vec3>("angularVelocity").begin();
 
     // The pairs of the list within the outer cut-off
     std::vector<lubricationPair> pairs;
@@ -99,17 +118,29 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
         }
         const double r = d.norm();
         const double gap = r - R[p.i] - R[p.j];
-        const double muP = mu ? 0.5*(mu[p.i] + mu[p.j]) : muSet;
-        p.c = pairLubrication(muP, R[p.i], R[p.j], gap, cut);
+        const double Rmin = std::min(R[p.i], R[p.j]);
+        if (!(gap < cut.outer*Rmin) || !(r > 0))
+        {
+            continue;
+        }
         // (the levers reach the middle of the gap: they add up to r, so
         // the pair keeps its angular momentum)
         p.ai = R[p.i] + 0.5*gap;
         p.aj = R[p.j] + 0.5*gap;
-        if (p.c.squeeze > 0 && r > 0)
+        p.n = d/r;
+        vec3 vj = v[p.j], wj = w[p.j];
+        if (p.turn >= 0)
         {
-            p.n = d/r;
-            pairs.push_back(p);
+            vj = images_->turns()[p.turn]*vj;
+            wj = images_->turns()[p.turn]*wj;
         }
+        const vec3 slip = v[p.i] - vj + p.n.cross(p.ai*w[p.i] + p.aj*wj);
+        const double hEff = std::max(gap, 0.0) + cut.inner*Rmin;
+        p.c = pairLubrication
+        (
+            settings.filmViscosity(slip.norm()/hEff), R[p.i], R[p.j], gap, cut
+        );
+        pairs.push_back(p);
     }
 
     // The walls within the outer cut-off of every particle: its contacts
@@ -129,8 +160,8 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
             l.i = std::uint32_t(p);
             l.wall = r.wall;
             l.a = reach - r.overlap;
-            l.c = wallLubrication(mu ? mu[p] : muSet, R[p], l.a - R[p], cut);
-            if (!(l.c.squeeze > 0))
+            const double gap = l.a - R[p];
+            if (!(gap < cut.outer*R[p]))
             {
                 continue;
             }
@@ -140,25 +171,26 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
             l.uWall =
                 W.moving()
               ? pose_[r.wall].velocityAt(r.point) : vec3(vec3::Zero());
+            const vec3 slip = v[p] + l.a*l.n.cross(w[p]) - l.uWall;
+            const double hEff = std::max(gap, 0.0) + cut.inner*R[p];
+            l.c = wallLubrication
+            (
+                settings.filmViscosity(slip.norm()/hEff), R[p], gap, cut
+            );
             links.push_back(l);
         }
     }
 
     // The implicit step
-    std::vector<double> inertia(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        inertia[i] = 1/invInertia_[i];
-    }
     static const std::vector<lubMat> noTurns;
     const conjugateGradientSolver cg
     (
         settings.tolerance, settings.maxIterations
     );
-    lubricationSystem system;
+    lubricationSystem& system = lubrication_.system;
     const lubricationSystem::result r = system.solve
     (
-        n, h, mass_.data(), inertia.data(), pairs, links,
+        n, h, mass_.data(), invInertia_.data(), pairs, links,
         images_ ? images_->turns() : noTurns, cg,
         set_.velocity(), set_.get<vec3>("angularVelocity").begin()
     );
@@ -182,8 +214,6 @@ void Foam::slurry::particleModels::dem::lubricate(const scalar h)
     }
 
     // The films' forces on the walls
-    const vec3* v = set_.velocity();
-    const vec3* w = set_.get<vec3>("angularVelocity").begin();
     for (const lubricationWallLink& l : links)
     {
         const demWall& W = *walls_[l.wall];
